@@ -56,6 +56,60 @@ pub trait BenchmarkProblem: Problem + Send {
     fn description(&self) -> String;
 }
 
+/// Implements [`Problem`] and [`BenchmarkProblem`] for a public newtype
+/// `$name(Inner)` by forwarding every method to the inner value, which
+/// implements both (the ZDT and DTLZ families share one body per family).
+macro_rules! forward_benchmark_problem {
+    ($name:ident) => {
+        impl loft_core::Problem for $name {
+            fn name(&self) -> &str {
+                self.0.name()
+            }
+            fn dimension(&self) -> usize {
+                self.0.dimension()
+            }
+            fn objectives(&self) -> usize {
+                self.0.objectives()
+            }
+            fn bounds(&self) -> &loft_core::Bounds {
+                self.0.bounds()
+            }
+            fn constraints(&self) -> usize {
+                self.0.constraints()
+            }
+            fn evaluate(
+                &self,
+                x: &[f64],
+                out: &mut loft_core::Evaluation,
+            ) -> Result<(), loft_core::EvaluationError> {
+                self.0.evaluate(x, out)
+            }
+        }
+
+        impl $crate::BenchmarkProblem for $name {
+            fn true_front(&self, points: usize) -> Vec<f64> {
+                self.0.true_front(points)
+            }
+            fn reference_point(&self) -> Vec<f64> {
+                self.0.reference_point()
+            }
+            fn true_hypervolume_at(&self, reference: &[f64]) -> Option<f64> {
+                self.0.true_hypervolume_at(reference)
+            }
+            fn ideal_point(&self) -> Vec<f64> {
+                self.0.ideal_point()
+            }
+            fn nadir_point(&self) -> Vec<f64> {
+                self.0.nadir_point()
+            }
+            fn description(&self) -> String {
+                self.0.description()
+            }
+        }
+    };
+}
+pub(crate) use forward_benchmark_problem;
+
 /// The dimension check every built-in problem performs before evaluating.
 #[inline]
 pub(crate) fn check_dimension(x: &[f64], expected: usize) -> Result<(), EvaluationError> {

@@ -3,7 +3,7 @@
 //! M objectives, n = M + k − 1 variables in \[0, 1\], the last k of which
 //! (`x_M`) are the distance variables; Pareto set `x_M = 0.5` (DTLZ7: 0).
 
-use crate::benchmark::{check_dimension, BenchmarkProblem};
+use crate::benchmark::{check_dimension, forward_benchmark_problem, BenchmarkProblem};
 use crate::das_dennis::{divisions_for, lattice};
 use crate::error::ProblemsError;
 use crate::record_front::{integral_of_running_min, record_pieces, spread_over};
@@ -28,12 +28,14 @@ struct Dtlz {
     alpha: f64,
     bounds: Bounds,
     name: String,
+    description: &'static str,
 }
 
 impl Dtlz {
     fn new(
         kind: Kind,
         label: &'static str,
+        description: &'static str,
         objectives: usize,
         k: usize,
     ) -> Result<Self, ProblemsError> {
@@ -57,7 +59,51 @@ impl Dtlz {
             alpha: 100.0,
             bounds: Bounds::unit(objectives + k - 1)?,
             name: format!("{label}:{objectives}"),
+            description,
         })
+    }
+
+    fn front_unclipped(&self, points: usize) -> Vec<f64> {
+        let m = self.objectives;
+        match self.kind {
+            Kind::Dtlz7 => dtlz7_front(m, points),
+            Kind::Dtlz1 if m == 2 => crate::benchmark::linspace(0.0, 0.5, points)
+                .flat_map(|f1| [f1, 0.5 - f1])
+                .collect(),
+            Kind::Dtlz1 => lattice(divisions_for(points, m), m)
+                .into_iter()
+                .map(|w| 0.5 * w)
+                .collect(),
+            _ if m == 2 => crate::benchmark::linspace(0.0, FRAC_PI_2, points)
+                .flat_map(|t| [t.sin(), t.cos()])
+                .collect(),
+            _ => {
+                let mut front = lattice(divisions_for(points, m), m);
+                for row in front.chunks_exact_mut(m) {
+                    let norm = row.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    row.iter_mut().for_each(|v| *v /= norm);
+                }
+                front
+            }
+        }
+    }
+}
+
+impl Problem for Dtlz {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn dimension(&self) -> usize {
+        self.bounds.len()
+    }
+
+    fn objectives(&self) -> usize {
+        self.objectives
+    }
+
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
     }
 
     fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
@@ -116,7 +162,9 @@ impl Dtlz {
         }
         Ok(())
     }
+}
 
+impl BenchmarkProblem for Dtlz {
     fn true_front(&self, points: usize) -> Vec<f64> {
         let m = self.objectives;
         if points == 0 {
@@ -126,31 +174,6 @@ impl Dtlz {
         // Only the coarsest lattice (the M corners) can exceed `points`.
         front.truncate(points * m);
         front
-    }
-
-    fn front_unclipped(&self, points: usize) -> Vec<f64> {
-        let m = self.objectives;
-        match self.kind {
-            Kind::Dtlz7 => dtlz7_front(m, points),
-            Kind::Dtlz1 if m == 2 => crate::benchmark::linspace(0.0, 0.5, points)
-                .flat_map(|f1| [f1, 0.5 - f1])
-                .collect(),
-            Kind::Dtlz1 => lattice(divisions_for(points, m), m)
-                .into_iter()
-                .map(|w| 0.5 * w)
-                .collect(),
-            _ if m == 2 => crate::benchmark::linspace(0.0, FRAC_PI_2, points)
-                .flat_map(|t| [t.sin(), t.cos()])
-                .collect(),
-            _ => {
-                let mut front = lattice(divisions_for(points, m), m);
-                for row in front.chunks_exact_mut(m) {
-                    let norm = row.iter().map(|v| v * v).sum::<f64>().sqrt();
-                    row.iter_mut().for_each(|v| *v /= norm);
-                }
-                front
-            }
-        }
     }
 
     fn reference_point(&self) -> Vec<f64> {
@@ -184,7 +207,7 @@ impl Dtlz {
         }
     }
 
-    fn ideal(&self) -> Vec<f64> {
+    fn ideal_point(&self) -> Vec<f64> {
         let m = self.objectives;
         match self.kind {
             Kind::Dtlz7 => {
@@ -200,7 +223,7 @@ impl Dtlz {
         }
     }
 
-    fn nadir(&self) -> Vec<f64> {
+    fn nadir_point(&self) -> Vec<f64> {
         let m = self.objectives;
         match self.kind {
             Kind::Dtlz1 => vec![0.5; m],
@@ -212,6 +235,15 @@ impl Dtlz {
             }
             _ => vec![1.0; m],
         }
+    }
+
+    fn description(&self) -> String {
+        format!(
+            "{} ({} objectives, {} variables)",
+            self.description,
+            self.objectives,
+            self.bounds.len()
+        )
     }
 }
 
@@ -369,52 +401,11 @@ macro_rules! dtlz_problem {
                 "[`ProblemsError::TooFewVariables`] if `k < 1`."
             )]
             pub fn with_distance_variables(objectives: usize, k: usize) -> Result<Self, ProblemsError> {
-                Ok(Self(Dtlz::new($kind, $label, objectives, k)?))
+                Ok(Self(Dtlz::new($kind, $label, $description, objectives, k)?))
             }
         }
 
-        impl Problem for $name {
-            fn name(&self) -> &str {
-                &self.0.name
-            }
-            fn dimension(&self) -> usize {
-                self.0.bounds.len()
-            }
-            fn objectives(&self) -> usize {
-                self.0.objectives
-            }
-            fn bounds(&self) -> &Bounds {
-                &self.0.bounds
-            }
-            fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
-                self.0.evaluate(x, out)
-            }
-        }
-
-        impl BenchmarkProblem for $name {
-            fn true_front(&self, points: usize) -> Vec<f64> {
-                self.0.true_front(points)
-            }
-            fn reference_point(&self) -> Vec<f64> {
-                self.0.reference_point()
-            }
-            fn true_hypervolume_at(&self, reference: &[f64]) -> Option<f64> {
-                self.0.true_hypervolume_at(reference)
-            }
-            fn ideal_point(&self) -> Vec<f64> {
-                self.0.ideal()
-            }
-            fn nadir_point(&self) -> Vec<f64> {
-                self.0.nadir()
-            }
-            fn description(&self) -> String {
-                format!(
-                    concat!($description, " ({} objectives, {} variables)"),
-                    self.0.objectives,
-                    self.0.bounds.len()
-                )
-            }
-        }
+        forward_benchmark_problem!($name);
     };
 }
 

@@ -3,7 +3,7 @@
 //! spec §8.1): two objectives, `f1 = x1` (ZDT6: `1 − e^{−4x1} sin⁶ 6πx1`),
 //! `f2 = g · h(f1, g)`; Pareto set `x_i = 0` for `i >= 2`.
 
-use crate::benchmark::{check_dimension, linspace, BenchmarkProblem};
+use crate::benchmark::{check_dimension, forward_benchmark_problem, linspace, BenchmarkProblem};
 use crate::error::ProblemsError;
 use crate::record_front::{integral_of_running_min, record_pieces, spread_over};
 use loft_core::{Bounds, Evaluation, EvaluationError, Problem};
@@ -24,13 +24,20 @@ enum Kind {
 struct Zdt {
     kind: Kind,
     bounds: Bounds,
+    label: &'static str,
+    description: &'static str,
 }
 
 impl Zdt {
-    fn new(kind: Kind, problem: &'static str, n: usize) -> Result<Self, ProblemsError> {
+    fn new(
+        kind: Kind,
+        label: &'static str,
+        description: &'static str,
+        n: usize,
+    ) -> Result<Self, ProblemsError> {
         if n < 2 {
             return Err(ProblemsError::TooFewVariables {
-                problem,
+                problem: label,
                 variables: n,
                 minimum: 2,
             });
@@ -44,7 +51,48 @@ impl Zdt {
         } else {
             Bounds::unit(n)?
         };
-        Ok(Self { kind, bounds })
+        Ok(Self {
+            kind,
+            bounds,
+            label,
+            description,
+        })
+    }
+
+    /// The true front `f2 = F(f1)` (g = 1).
+    fn front_f2(&self, f1: f64) -> f64 {
+        match self.kind {
+            Kind::Zdt1 | Kind::Zdt4 => 1.0 - f1.sqrt(),
+            Kind::Zdt2 | Kind::Zdt6 => 1.0 - f1 * f1,
+            Kind::Zdt3 => zdt3_front(f1),
+        }
+    }
+
+    /// The f1 range of the true front, as non-dominated pieces.
+    fn pieces(&self) -> Vec<(f64, f64)> {
+        match self.kind {
+            Kind::Zdt3 => zdt3_pieces().to_vec(),
+            Kind::Zdt6 => vec![(zdt6_min_f1(), 1.0)],
+            _ => vec![(0.0, 1.0)],
+        }
+    }
+}
+
+impl Problem for Zdt {
+    fn name(&self) -> &str {
+        self.label
+    }
+
+    fn dimension(&self) -> usize {
+        self.bounds.len()
+    }
+
+    fn objectives(&self) -> usize {
+        2
+    }
+
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
     }
 
     fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
@@ -80,25 +128,9 @@ impl Zdt {
         f[1] = g * h;
         Ok(())
     }
+}
 
-    /// The true front `f2 = F(f1)` (g = 1).
-    fn front_f2(&self, f1: f64) -> f64 {
-        match self.kind {
-            Kind::Zdt1 | Kind::Zdt4 => 1.0 - f1.sqrt(),
-            Kind::Zdt2 | Kind::Zdt6 => 1.0 - f1 * f1,
-            Kind::Zdt3 => zdt3_front(f1),
-        }
-    }
-
-    /// The f1 range of the true front, as non-dominated pieces.
-    fn pieces(&self) -> Vec<(f64, f64)> {
-        match self.kind {
-            Kind::Zdt3 => zdt3_pieces().to_vec(),
-            Kind::Zdt6 => vec![(zdt6_min_f1(), 1.0)],
-            _ => vec![(0.0, 1.0)],
-        }
-    }
-
+impl BenchmarkProblem for Zdt {
     fn true_front(&self, points: usize) -> Vec<f64> {
         let f1s: Vec<f64> = match self.kind {
             Kind::Zdt3 => spread_over(zdt3_pieces(), points),
@@ -110,6 +142,10 @@ impl Zdt {
         f1s.into_iter()
             .flat_map(|f1| [f1, self.front_f2(f1)])
             .collect()
+    }
+
+    fn reference_point(&self) -> Vec<f64> {
+        vec![1.1, 1.1]
     }
 
     /// `HV = ∫_0^{r1} (r2 − M(a)) da` with `M` the running minimum of the
@@ -145,18 +181,22 @@ impl Zdt {
         Some((r1 - first) * r2 - under)
     }
 
-    fn nadir(&self) -> Vec<f64> {
-        let pieces = self.pieces();
-        vec![pieces[pieces.len() - 1].1, self.front_f2(pieces[0].0)]
-    }
-
-    fn ideal(&self) -> Vec<f64> {
+    fn ideal_point(&self) -> Vec<f64> {
         let pieces = self.pieces();
         let min_f2 = pieces
             .iter()
             .map(|&(_, right)| self.front_f2(right))
             .fold(f64::INFINITY, f64::min);
         vec![pieces[0].0, min_f2]
+    }
+
+    fn nadir_point(&self) -> Vec<f64> {
+        let pieces = self.pieces();
+        vec![pieces[pieces.len() - 1].1, self.front_f2(pieces[0].0)]
+    }
+
+    fn description(&self) -> String {
+        format!("{} ({} variables)", self.description, self.bounds.len())
     }
 }
 
@@ -207,7 +247,7 @@ macro_rules! zdt_problem {
                 "[`ProblemsError::TooFewVariables`] if `dimension < 2`."
             )]
             pub fn with_dimension(dimension: usize) -> Result<Self, ProblemsError> {
-                Ok(Self(Zdt::new($kind, $label, dimension)?))
+                Ok(Self(Zdt::new($kind, $label, $description, dimension)?))
             }
         }
 
@@ -217,44 +257,7 @@ macro_rules! zdt_problem {
             }
         }
 
-        impl Problem for $name {
-            fn name(&self) -> &str {
-                $label
-            }
-            fn dimension(&self) -> usize {
-                self.0.bounds.len()
-            }
-            fn objectives(&self) -> usize {
-                2
-            }
-            fn bounds(&self) -> &Bounds {
-                &self.0.bounds
-            }
-            fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
-                self.0.evaluate(x, out)
-            }
-        }
-
-        impl BenchmarkProblem for $name {
-            fn true_front(&self, points: usize) -> Vec<f64> {
-                self.0.true_front(points)
-            }
-            fn reference_point(&self) -> Vec<f64> {
-                vec![1.1, 1.1]
-            }
-            fn true_hypervolume_at(&self, reference: &[f64]) -> Option<f64> {
-                self.0.true_hypervolume_at(reference)
-            }
-            fn ideal_point(&self) -> Vec<f64> {
-                self.0.ideal()
-            }
-            fn nadir_point(&self) -> Vec<f64> {
-                self.0.nadir()
-            }
-            fn description(&self) -> String {
-                format!(concat!($description, " ({} variables)"), self.0.bounds.len())
-            }
-        }
+        forward_benchmark_problem!($name);
     };
 }
 
