@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::bounds::Bounds;
 use crate::error::{EvaluationError, ProblemError};
-use crate::problem::{Evaluation, Problem};
+use crate::problem::{total_violation, Evaluation, Problem};
 
 /// What to do with a NaN or infinite objective or constraint value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -52,6 +52,14 @@ enum Charge {
 /// Evaluates a problem on behalf of an optimizer: checks the decision vector's
 /// dimension, applies the [`NonFinitePolicy`], and counts every evaluation.
 ///
+/// The problem's shape (dimension, objective and constraint counts, bounds)
+/// is read once, at construction: a [`Problem`]'s shape is fixed (the trait
+/// promises `bounds().len() == dimension()`, and every buffer of an optimizer
+/// is sized from it). So one evaluation costs the problem's `evaluate` call
+/// plus a length comparison, one finiteness pass over the values written and
+/// the copy of the objective values; the violation sum is skipped for a
+/// problem without constraints.
+///
 /// ```
 /// use loft_core::{Bounds, Evaluator, FnProblem};
 /// let p = FnProblem::new("p", Bounds::unit(1)?, 2, |x, f| { f[0] = x[0]; f[1] = 1.0 / x[0]; })?;
@@ -63,10 +71,20 @@ enum Charge {
 /// let err = ev.evaluate_to(&[0.0], &mut f).unwrap_err();
 /// assert!(err.to_string().contains("evaluation 2"));
 /// assert_eq!(ev.counts().base, 2);
+/// // The shape is read once, at construction.
+/// assert_eq!((ev.dimension(), ev.objective_count(), ev.constraint_count()), (1, 2, 0));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub struct Evaluator<'p> {
     problem: &'p dyn Problem,
+    bounds: &'p Bounds,
+    dimension: usize,
+    objective_count: usize,
+    constraint_count: usize,
+    /// `total_violation(&[])`, the violation of every point of a problem
+    /// without constraints (the empty `f64` sum, -0.0 in current Rust: kept
+    /// as the sum gives it, so that skipping the sum changes no bit).
+    unconstrained_violation: f64,
     policy: NonFinitePolicy,
     counts: EvaluationCounts,
     scratch: Evaluation,
@@ -80,11 +98,17 @@ impl<'p> Evaluator<'p> {
     /// if the problem is malformed.
     pub fn new(problem: &'p dyn Problem) -> Result<Self, ProblemError> {
         validate_problem(problem)?;
+        let (objective_count, constraint_count) = (problem.objectives(), problem.constraints());
         Ok(Self {
             problem,
+            bounds: problem.bounds(),
+            dimension: problem.dimension(),
+            objective_count,
+            constraint_count,
+            unconstrained_violation: total_violation(&[]),
             policy: NonFinitePolicy::Error,
             counts: EvaluationCounts::default(),
-            scratch: Evaluation::new(problem.objectives(), problem.constraints()),
+            scratch: Evaluation::new(objective_count, constraint_count),
         })
     }
 
@@ -101,7 +125,24 @@ impl<'p> Evaluator<'p> {
 
     /// The problem's bounds.
     pub fn bounds(&self) -> &'p Bounds {
-        self.problem.bounds()
+        self.bounds
+    }
+
+    /// The problem's number of decision variables (read at construction): the
+    /// length every decision vector must have.
+    pub fn dimension(&self) -> usize {
+        self.dimension
+    }
+
+    /// The problem's number of objectives (read at construction): the length
+    /// of the `objectives` slice of [`evaluate_to`](Self::evaluate_to).
+    pub fn objective_count(&self) -> usize {
+        self.objective_count
+    }
+
+    /// The problem's number of constraints (read at construction).
+    pub fn constraint_count(&self) -> usize {
+        self.constraint_count
     }
 
     /// Evaluations so far.
@@ -114,20 +155,22 @@ impl<'p> Evaluator<'p> {
     /// # Errors
     /// [`ProblemError::DimensionMismatch`] (wrapped), the problem's own error,
     /// or [`EvaluationError::NonFinite`] under the default policy.
+    #[inline]
     pub fn evaluate(&mut self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
-        self.evaluate_charged(x, out, Charge::Base)
+        self.checked(Charge::Base).evaluate(x, out)
     }
 
     /// As [`evaluate`](Self::evaluate), charged to the re-creation counter.
     ///
     /// # Errors
     /// As [`evaluate`](Self::evaluate).
+    #[inline]
     pub fn evaluate_recreation(
         &mut self,
         x: &[f64],
         out: &mut Evaluation,
     ) -> Result<(), EvaluationError> {
-        self.evaluate_charged(x, out, Charge::Recreation)
+        self.checked(Charge::Recreation).evaluate(x, out)
     }
 
     /// Evaluates `x`, copies its objective values into `objectives` (length
@@ -135,6 +178,11 @@ impl<'p> Evaluator<'p> {
     ///
     /// # Errors
     /// As [`evaluate`](Self::evaluate).
+    ///
+    /// # Panics
+    /// If `objectives.len()` is not the problem's number of objectives (a
+    /// caller's buffer of the wrong size, never user input).
+    #[inline]
     pub fn evaluate_to(
         &mut self,
         x: &[f64],
@@ -147,6 +195,10 @@ impl<'p> Evaluator<'p> {
     ///
     /// # Errors
     /// As [`evaluate`](Self::evaluate).
+    ///
+    /// # Panics
+    /// As [`evaluate_to`](Self::evaluate_to).
+    #[inline]
     pub fn evaluate_recreation_to(
         &mut self,
         x: &[f64],
@@ -155,6 +207,10 @@ impl<'p> Evaluator<'p> {
         self.evaluate_to_charged(x, objectives, Charge::Recreation)
     }
 
+    // Always inlined: it is the body of the optimizers' inner loops, and a
+    // call would add a frame and a `Result` written through memory to the
+    // few instructions it adds to the problem's own `evaluate`.
+    #[inline(always)]
     fn evaluate_to_charged(
         &mut self,
         x: &[f64],
@@ -164,66 +220,126 @@ impl<'p> Evaluator<'p> {
         // The scratch and the other fields are borrowed separately (no
         // swapping the scratch out and back on every call: this runs once per
         // evaluation in the optimizers' inner loops).
+        let (mut checked, scratch) = self.checked_with_scratch(charge);
+        checked.evaluate(x, scratch)?;
+        copy_values(objectives, scratch.objectives());
+        Ok(if checked.constraint_count == 0 {
+            checked.unconstrained_violation
+        } else {
+            scratch.violation()
+        })
+    }
+
+    /// The fields one evaluation needs, borrowed apart from the scratch.
+    #[inline]
+    fn checked(&mut self, charge: Charge) -> Checked<'_, 'p> {
+        self.checked_with_scratch(charge).0
+    }
+
+    #[inline(always)]
+    fn checked_with_scratch(&mut self, charge: Charge) -> (Checked<'_, 'p>, &mut Evaluation) {
         let Self {
             problem,
+            dimension,
+            constraint_count,
+            unconstrained_violation,
             policy,
             counts,
             scratch,
+            ..
         } = self;
-        evaluate_charged(*problem, *policy, counts, x, scratch, charge)?;
-        let values = scratch.objectives();
-        if values.len() <= 4 {
-            // A handful of values: element by element, not a `memcpy` call
-            // (the length check stands for `copy_from_slice`'s).
-            assert_eq!(objectives.len(), values.len(), "objective slice length");
-            for (o, &v) in objectives.iter_mut().zip(values) {
-                *o = v;
-            }
-        } else {
-            objectives.copy_from_slice(values);
-        }
-        Ok(scratch.violation())
-    }
-
-    fn evaluate_charged(
-        &mut self,
-        x: &[f64],
-        out: &mut Evaluation,
-        charge: Charge,
-    ) -> Result<(), EvaluationError> {
-        evaluate_charged(self.problem, self.policy, &mut self.counts, x, out, charge)
+        (
+            Checked {
+                problem: *problem,
+                dimension: *dimension,
+                constraint_count: *constraint_count,
+                unconstrained_violation: *unconstrained_violation,
+                policy: *policy,
+                counts,
+                charge,
+            },
+            scratch,
+        )
     }
 }
 
-/// One charged evaluation of `x` into `out` (dimension check, count, the
-/// problem, the non-finite policy).
-#[inline]
-fn evaluate_charged(
-    problem: &dyn Problem,
+/// One charged evaluation: the evaluator's cached shape and policy, its
+/// counter, and the counter to charge.
+struct Checked<'a, 'p> {
+    problem: &'p dyn Problem,
+    dimension: usize,
+    constraint_count: usize,
+    unconstrained_violation: f64,
     policy: NonFinitePolicy,
-    counts: &mut EvaluationCounts,
-    x: &[f64],
-    out: &mut Evaluation,
+    counts: &'a mut EvaluationCounts,
     charge: Charge,
-) -> Result<(), EvaluationError> {
-    problem.bounds().check_dimension(x)?;
-    match charge {
-        Charge::Base => counts.base += 1,
-        Charge::Recreation => counts.recreations += 1,
-    }
-    problem.evaluate(x, out)?;
-    // The common case first: everything finite, one pass.
-    if out
-        .objectives()
-        .iter()
-        .chain(out.constraints())
-        .all(|v| v.is_finite())
-    {
-        return Ok(());
-    }
-    check_finite(problem.name(), counts.total(), policy, out)
 }
 
+impl Checked<'_, '_> {
+    /// Dimension check (a wrong length is an error and is not counted), the
+    /// count, the problem, the non-finite policy.
+    #[inline(always)]
+    fn evaluate(&mut self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
+        if x.len() != self.dimension {
+            return Err(dimension_mismatch(self.dimension, x.len()));
+        }
+        match self.charge {
+            Charge::Base => self.counts.base += 1,
+            Charge::Recreation => self.counts.recreations += 1,
+        }
+        self.problem.evaluate(x, out)?;
+        // The common case first: everything finite.
+        if all_finite(out.objectives()) && all_finite(out.constraints()) {
+            return Ok(());
+        }
+        check_finite(self.problem.name(), self.counts.total(), self.policy, out)
+    }
+}
+
+/// `destination.copy_from_slice(source)` with the common short lengths
+/// written out: a `memcpy` call costs more than the copy of one to four
+/// values (and LLVM turns an element loop back into that call). Two
+/// objectives, the common case, are tested first, before the jump table of
+/// the others.
+///
+/// # Panics
+/// If the lengths differ.
+#[inline(always)]
+fn copy_values(destination: &mut [f64], source: &[f64]) {
+    assert_eq!(destination.len(), source.len(), "objective slice length");
+    if let ([d0, d1], [s0, s1]) = (&mut *destination, source) {
+        (*d0, *d1) = (*s0, *s1);
+        return;
+    }
+    match (destination, source) {
+        ([d0], [s0]) => *d0 = *s0,
+        ([d0, d1, d2], [s0, s1, s2]) => (*d0, *d1, *d2) = (*s0, *s1, *s2),
+        ([d0, d1, d2, d3], [s0, s1, s2, s3]) => {
+            (*d0, *d1, *d2, *d3) = (*s0, *s1, *s2, *s3);
+        }
+        (destination, source) => destination.copy_from_slice(source),
+    }
+}
+
+/// Whether every value is finite: two values (two objectives, the common
+/// case) written out, otherwise one pass without early exit (the common
+/// answer is yes; no constraints is a zero-trip loop).
+#[inline(always)]
+fn all_finite(values: &[f64]) -> bool {
+    if let [a, b] = values {
+        return a.is_finite() & b.is_finite();
+    }
+    values.iter().fold(true, |finite, v| finite & v.is_finite())
+}
+
+#[cold]
+#[inline(never)]
+fn dimension_mismatch(expected: usize, got: usize) -> EvaluationError {
+    EvaluationError::Problem(ProblemError::DimensionMismatch { expected, got })
+}
+
+#[cold]
+#[inline(never)]
 fn check_finite(
     problem: &str,
     evaluation: u64,
@@ -451,6 +567,230 @@ mod tests {
             }
         );
         assert_eq!(ev.counts().total(), 3);
+    }
+
+    #[test]
+    fn cached_dimension_check_rejects_every_entry_point_and_counts_nothing() {
+        let p = FnProblemWithConstraints::new("c", Bounds::unit(3).unwrap(), 2, 1, |x, f, g| {
+            f[0] = x[0];
+            f[1] = x[1];
+            g[0] = x[2] - 0.5;
+        })
+        .unwrap();
+        let mut ev = Evaluator::new(&p).unwrap();
+        assert_eq!(
+            (ev.dimension(), ev.objective_count(), ev.constraint_count()),
+            (3, 2, 1)
+        );
+        let expected = EvaluationError::Problem(ProblemError::DimensionMismatch {
+            expected: 3,
+            got: 4,
+        });
+        let (mut f, mut e) = ([0.0; 2], Evaluation::for_problem(&p));
+        let x = [0.1; 4];
+        assert_eq!(ev.evaluate_to(&x, &mut f), Err(expected.clone()));
+        assert_eq!(ev.evaluate_recreation_to(&x, &mut f), Err(expected.clone()));
+        assert_eq!(ev.evaluate(&x, &mut e), Err(expected.clone()));
+        assert_eq!(ev.evaluate_recreation(&x, &mut e), Err(expected));
+        assert!(matches!(
+            ev.evaluate_to(&[], &mut f),
+            Err(EvaluationError::Problem(ProblemError::DimensionMismatch {
+                expected: 3,
+                got: 0
+            }))
+        ));
+        assert_eq!(ev.counts(), EvaluationCounts::default());
+        // The right length still works afterwards, and is counted once.
+        assert_eq!(ev.evaluate_to(&[0.1, 0.2, 0.75], &mut f), Ok(0.25));
+        assert_eq!(f, [0.1, 0.2]);
+        assert_eq!(ev.counts().base, 1);
+        assert!(std::ptr::eq(ev.bounds(), p.bounds()));
+    }
+
+    #[test]
+    fn counts_are_exact_over_mixed_calls_and_failures() {
+        // Fails (its own error) for x > 0.9; NaN for 0.5 < x <= 0.9.
+        struct Picky(Bounds);
+        impl Problem for Picky {
+            fn name(&self) -> &str {
+                "picky"
+            }
+            fn dimension(&self) -> usize {
+                1
+            }
+            fn objectives(&self) -> usize {
+                1
+            }
+            fn bounds(&self) -> &Bounds {
+                &self.0
+            }
+            fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
+                if x[0] > 0.9 {
+                    return Err(EvaluationError::Failed {
+                        problem: "picky".into(),
+                        message: "too big".into(),
+                    });
+                }
+                out.objectives_mut()[0] = if x[0] > 0.5 { f64::NAN } else { x[0] };
+                Ok(())
+            }
+        }
+        let p = Picky(Bounds::unit(1).unwrap());
+        let mut ev = Evaluator::new(&p).unwrap();
+        let (mut f, mut e) = ([0.0], Evaluation::for_problem(&p));
+        ev.evaluate_to(&[0.1], &mut f).unwrap(); // base 1
+        ev.evaluate(&[0.2], &mut e).unwrap(); // base 2
+        ev.evaluate_recreation_to(&[0.3], &mut f).unwrap(); // recreation 1
+        ev.evaluate_recreation(&[0.4], &mut e).unwrap(); // recreation 2
+        ev.evaluate_to(&[0.1, 0.1], &mut f).unwrap_err(); // wrong length: not counted
+                                                          // The problem's own failure and a non-finite value are evaluations.
+        assert!(matches!(
+            ev.evaluate_to(&[0.95], &mut f),
+            Err(EvaluationError::Failed { .. })
+        )); // base 3
+        match ev.evaluate_recreation_to(&[0.7], &mut f) {
+            // The 6th evaluation overall: the number counts both charges.
+            Err(EvaluationError::NonFinite {
+                evaluation,
+                what,
+                index,
+                problem,
+                value,
+            }) => {
+                assert_eq!((evaluation, what, index), (6, "objective", 0));
+                assert_eq!(problem, "picky");
+                assert!(value.is_nan());
+            }
+            other => panic!("expected NonFinite, got {other:?}"),
+        } // recreation 3
+        assert_eq!(
+            ev.counts(),
+            EvaluationCounts {
+                base: 3,
+                recreations: 3
+            }
+        );
+    }
+
+    #[test]
+    fn unconstrained_violation_is_the_empty_sum_bit_for_bit() {
+        let p = FnProblem::new("p", Bounds::unit(1).unwrap(), 2, |x, f| {
+            f[0] = x[0];
+            f[1] = -x[0];
+        })
+        .unwrap();
+        let mut ev = Evaluator::new(&p).unwrap();
+        let mut f = [0.0; 2];
+        let cv = ev.evaluate_to(&[0.3], &mut f).unwrap();
+        assert_eq!(cv.to_bits(), total_violation(&[]).to_bits());
+        let mut e = Evaluation::for_problem(&p);
+        ev.evaluate(&[0.3], &mut e).unwrap();
+        assert_eq!(cv.to_bits(), e.violation().to_bits());
+    }
+
+    #[test]
+    fn mark_infeasible_through_every_entry_point() {
+        // Unconstrained: every objective becomes f64::MAX, the violation stays
+        // the (zero) empty sum.
+        let p = FnProblem::new("p", Bounds::unit(1).unwrap(), 3, |_, f| {
+            f[0] = 1.0;
+            f[1] = f64::INFINITY;
+            f[2] = 2.0;
+        })
+        .unwrap();
+        let mut ev = Evaluator::new(&p)
+            .unwrap()
+            .with_policy(NonFinitePolicy::MarkInfeasible);
+        let mut f = [0.0; 3];
+        let cv = ev.evaluate_recreation_to(&[0.0], &mut f).unwrap();
+        assert_eq!(f, [f64::MAX; 3]);
+        assert_eq!(cv, 0.0);
+        // Constrained, through `evaluate`: the bad constraint carries the
+        // violation, the others are zeroed, finite objectives are kept.
+        let q = FnProblemWithConstraints::new("q", Bounds::unit(1).unwrap(), 2, 3, |_, f, g| {
+            f[0] = 1.0;
+            f[1] = 2.0;
+            g[0] = 0.5;
+            g[1] = f64::NAN;
+            g[2] = 0.25;
+        })
+        .unwrap();
+        let mut ev = Evaluator::new(&q)
+            .unwrap()
+            .with_policy(NonFinitePolicy::MarkInfeasible);
+        let mut e = Evaluation::for_problem(&q);
+        ev.evaluate(&[0.0], &mut e).unwrap();
+        assert_eq!(e.objectives(), &[1.0, 2.0]);
+        assert_eq!(e.constraints(), &[f64::MAX, 0.0, 0.0]);
+        assert_eq!(e.violation(), f64::MAX);
+        let mut f = [0.0; 2];
+        assert_eq!(ev.evaluate_to(&[0.0], &mut f), Ok(f64::MAX));
+        assert_eq!(f, [1.0, 2.0]);
+        assert_eq!(ev.counts().base, 2);
+    }
+
+    #[test]
+    #[should_panic(expected = "objective slice length")]
+    fn a_wrong_objective_buffer_is_a_caller_bug() {
+        let p = FnProblem::new("p", Bounds::unit(1).unwrap(), 2, |x, f| {
+            f[0] = x[0];
+            f[1] = x[0];
+        })
+        .unwrap();
+        let mut ev = Evaluator::new(&p).unwrap();
+        let _ = ev.evaluate_to(&[0.5], &mut [0.0; 3]);
+    }
+
+    proptest::proptest! {
+        /// Every objective and constraint count (the written-out short
+        /// lengths and the general path): values copied exactly, the
+        /// violation summed as `total_violation` sums it, the first
+        /// non-finite value named (objectives before constraints), and the
+        /// count exact.
+        #[test]
+        fn evaluate_to_matches_the_reference_for_every_shape(
+            m in 1usize..7,
+            c in 0usize..5,
+            values in proptest::collection::vec(-2.0f64..2.0, 11),
+            poison in proptest::option::of((0usize..11, proptest::sample::select(vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY]))),
+        ) {
+            let mut values = values;
+            if let Some((k, bad)) = poison {
+                values[k] = bad;
+            }
+            let (f_ref, g_ref) = (values[..m].to_vec(), values[m..m + c].to_vec());
+            let (f_src, g_src) = (f_ref.clone(), g_ref.clone());
+            let p = FnProblemWithConstraints::new("s", Bounds::unit(1).unwrap(), m, c, move |_, f, g| {
+                f.copy_from_slice(&f_src);
+                g.copy_from_slice(&g_src);
+            })
+            .unwrap();
+            let mut ev = Evaluator::new(&p).unwrap();
+            let mut f = vec![0.0; m];
+            let result = ev.evaluate_to(&[0.5], &mut f);
+            let bad_f = f_ref.iter().position(|v| !v.is_finite());
+            let bad_g = g_ref.iter().position(|v| !v.is_finite());
+            match (bad_f, bad_g) {
+                (None, None) => {
+                    let cv = result.unwrap();
+                    proptest::prop_assert_eq!(cv.to_bits(), total_violation(&g_ref).to_bits());
+                    proptest::prop_assert_eq!(&f, &f_ref);
+                }
+                (bad_f, bad_g) => {
+                    let (expected_what, k) = match (bad_f, bad_g) {
+                        (Some(k), _) => ("objective", k),
+                        (None, k) => ("constraint", k.unwrap_or(0)),
+                    };
+                    let named = matches!(
+                        &result,
+                        Err(EvaluationError::NonFinite { what, index, evaluation: 1, .. })
+                            if *what == expected_what && *index == k
+                    );
+                    proptest::prop_assert!(named, "{:?}", result);
+                }
+            }
+            proptest::prop_assert_eq!(ev.counts(), EvaluationCounts { base: 1, recreations: 0 });
+        }
     }
 
     struct Broken {

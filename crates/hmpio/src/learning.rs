@@ -45,8 +45,22 @@ pub struct Lesson {
 }
 
 /// `ceil(u · count)` guarded into `1..=count` (the seed's `[·]`, \[A7\]).
+///
+/// The ceiling is taken on the integer side: `t as usize` truncates (and
+/// saturates: NaN and negatives give 0), one more if that is below `t`.
+/// For every `t` this is `t.ceil() as usize` (above 2^52 every `f64` is an
+/// integer, so nothing is added), without the call `f64::ceil` compiles to
+/// on baseline x86-64.
+#[inline]
 fn ceiling_index(u: f64, count: usize) -> usize {
-    ((u * count as f64).ceil() as usize).clamp(1, count)
+    let t = u * count as f64;
+    let truncated = t as usize;
+    let ceiling = if (truncated as f64) < t {
+        truncated.saturating_add(1)
+    } else {
+        truncated
+    };
+    ceiling.clamp(1, count)
 }
 
 /// Draws one lesson for a follower of rank `rank >= 2` in `dimension`
@@ -59,6 +73,7 @@ fn ceiling_index(u: f64, count: usize) -> usize {
 /// let lesson = draw_lesson(7, 5, LearningNoise::Symmetric, &mut ScriptedUniforms::new([0.5, 0.1, 0.25]));
 /// assert_eq!((lesson.dimension, lesson.teacher_rank, lesson.noise), (2, 1, -0.5));
 /// ```
+#[inline]
 pub fn draw_lesson<U: UniformSource + ?Sized>(
     rank: usize,
     dimension: usize,
@@ -98,12 +113,13 @@ impl HierarchicalLearning {
     /// Applies one lesson (Eq. 21, resolved \[A6\]):
     /// `X_i(d*) = clamp(X_j^{Nc-1}(d*) + e · rand, X_L(d*), X_U(d*))`,
     /// reading the teacher's position from `X^{Nc-1}` (synchronous update).
+    #[inline]
     pub fn apply(&self, lesson: &Lesson, view: &FollowerView<'_>, position: &mut [f64]) {
         let d = lesson.dimension;
         let teacher = view.position_of_rank(lesson.teacher_rank);
-        position[d] = view
-            .bounds
-            .clamp(d, teacher[d] + self.learning_error * lesson.noise);
+        // `Bounds::clamp(d, ·)`, written out so that it inlines.
+        position[d] = (teacher[d] + self.learning_error * lesson.noise)
+            .clamp(view.bounds.lower()[d], view.bounds.upper()[d]);
     }
 }
 
@@ -144,6 +160,39 @@ impl Hierarchy for HierarchicalLearning {
         for _ in 0..self.learning_strength {
             let lesson = draw_lesson(view.rank, view.dimension, self.learning_noise, uniforms);
             self.apply(&lesson, view, position);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ceiling_index_by_hand() {
+        assert_eq!(ceiling_index(0.5, 5), 3); // ceil(2.5)
+        assert_eq!(ceiling_index(0.4, 5), 2); // ceil(2.0) = 2: no step on an integer
+        assert_eq!(ceiling_index(0.0, 5), 1); // ceil(0) = 0, guarded to 1
+        assert_eq!(ceiling_index(0.999_999, 5), 5);
+        assert_eq!(ceiling_index(1.0, 5), 5);
+        assert_eq!(ceiling_index(f64::NAN, 5), 1);
+        assert_eq!(ceiling_index(-3.0, 5), 1);
+        assert_eq!(ceiling_index(f64::INFINITY, 5), 5);
+    }
+
+    proptest::proptest! {
+        /// The integer-side ceiling equals `f64::ceil` for every draw (any
+        /// `f64`, including NaN, infinities and values far beyond `[0, 1)`).
+        #[test]
+        fn ceiling_index_equals_the_float_ceiling(
+            bits in proptest::num::u64::ANY,
+            u in 0.0f64..1.0,
+            count in 1usize..100_000,
+        ) {
+            let reference = |u: f64| ((u * count as f64).ceil() as usize).clamp(1, count);
+            let any = f64::from_bits(bits);
+            proptest::prop_assert_eq!(ceiling_index(any, count), reference(any));
+            proptest::prop_assert_eq!(ceiling_index(u, count), reference(u));
         }
     }
 }

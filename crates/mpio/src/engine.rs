@@ -46,15 +46,15 @@
 use std::cell::RefCell;
 
 use loft_core::{
-    rng_from_seed, Bounds, Budget, Evaluator, IterationView, Observer, OptimizeError, Outcome,
-    Population, Problem,
+    rng_from_seed, Bounds, Budget, EvaluationError, Evaluator, IterationView, LoftRng, Observer,
+    OptimizeError, Outcome, Population, Problem,
 };
 use loft_pareto::Archive;
 use rand::Rng;
 
-use crate::hyperparams::{GlobalBestDraw, ValidMpioParams};
+use crate::hyperparams::{GlobalBestDraw, MpioParams, ValidMpioParams};
 use crate::operators::{
-    advance_position, clamp_velocity, fly_leader_per_pigeon, landmark_mean, update_velocity,
+    advance_position, clamp_velocity, fly_leader, landmark_mean, update_velocity, FlightLimits,
     LeaderCoefficients, Pull, RandomDraws,
 };
 use crate::ranking::Ranking;
@@ -80,6 +80,7 @@ pub struct FollowerView<'a> {
 
 impl FollowerView<'_> {
     /// Position `X_j^{Nc-1}` of the pigeon of rank `rank` (1-based).
+    #[inline]
     pub fn position_of_rank(&self, rank: usize) -> &[f64] {
         let j = self.order[rank - 1];
         &self.previous[j * self.dimension..(j + 1) * self.dimension]
@@ -138,6 +139,8 @@ pub struct Workspace {
     velocity_upper: Vec<f64>,
     archive: Option<Archive>,
     ranking: Ranking,
+    /// The pigeons deleted in the current round, ascending.
+    doomed: Vec<usize>,
 }
 
 impl Workspace {
@@ -247,12 +250,16 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
         velocity_upper,
         archive,
         ranking,
+        doomed,
     } = workspace;
-    reset(positions, n * d, 0.0);
-    reset(next_positions, n * d, 0.0);
-    reset(velocities, n * d, 0.0);
-    reset(objectives, n * m, 0.0);
-    reset(violations, n, 0.0);
+    // Every element of these is written before it is read (the initial
+    // sampling and evaluation below, the rows built every round), so they
+    // are only sized, not cleared: nothing of an earlier run is read.
+    positions.resize(n * d, 0.0);
+    next_positions.resize(n * d, 0.0);
+    velocities.resize(n * d, 0.0);
+    objectives.resize(n * m, 0.0);
+    violations.resize(n, 0.0);
     // Whether a pigeon's (position, objectives) changed since it was last
     // offered to the archive. Re-offering an unchanged member of the
     // unbounded archive is a no-op (it, or a member that dominates it, is
@@ -281,7 +288,7 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
         .chunks_exact_mut(d)
         .zip(velocities.chunks_exact_mut(d))
     {
-        bounds.sample_into(&mut rng, x);
+        sample_box(&mut rng, bounds.lower(), bounds.upper(), x);
         for ((v, &lo), &hi) in v
             .iter_mut()
             .zip(velocity_lower.iter())
@@ -302,6 +309,13 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
         observer, iteration, &evaluator, d, m, positions, objectives, violations,
     );
 
+    let shape = Shape {
+        dimension: d,
+        objectives: m,
+        bounds,
+        velocity_lower,
+        velocity_upper,
+    };
     while (iteration as usize) < p.max_iterations
         && !budget.is_exhausted(evaluator.counts(), iteration)
     {
@@ -320,119 +334,59 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
                 fresh[i] = false;
             }
         }
-        let mut global_best = rng.random_range(0..archive.len());
-        // Steps 3-5.
-        let leaders = hierarchy.leaders(n);
+        let global_best = rng.random_range(0..archive.len());
+        // Step 6 first: the N_d worst ranks are deleted, the others keep
+        // their index order. The doomed are neither updated nor evaluated,
+        // so their rows go now (the state of pigeon `i` moves to row
+        // `kept(i)`, whole runs of rows at a time), and X^{Nc} is built
+        // directly in its compacted rows; X^{Nc-1} (`positions`) stays
+        // whole for the followers' view.
         let survivors = n - p.reduction;
-        let coefficients = LeaderCoefficients::at(
-            nc,
-            p.max_iterations,
-            p.map_compass_factor,
-            p.transition_factor,
-        );
-        next_positions[..n * d].copy_from_slice(&positions[..n * d]);
-        let mut out_of_budget = false;
-        for i in 0..n {
-            let rank = ranking.rank()[i];
-            if rank > survivors {
-                continue; // doomed: deleted at the end of the round
-            }
-            if budget.remaining_evaluations(evaluator.counts()) == Some(0) {
-                out_of_budget = true;
-                break;
-            }
-            let previous = &positions[i * d..(i + 1) * d];
-            let next = &mut next_positions[i * d..(i + 1) * d];
-            if rank <= leaders {
-                if p.global_best_draw == GlobalBestDraw::PerPigeon {
-                    global_best = rng.random_range(0..archive.len());
-                }
-                // Eqs. 19-20: velocity, its clamp, the clamped position.
-                let velocity = &mut velocities[i * d..(i + 1) * d];
-                let pulls = [
-                    Pull {
-                        target: archive.decision(global_best),
-                        weight: coefficients.global_best_weight,
-                    },
-                    Pull {
-                        target: landmark,
-                        weight: coefficients.landmark_weight,
-                    },
-                ];
-                if p.random_draws == RandomDraws::PerPigeon {
-                    fly_leader_per_pigeon(
-                        velocity,
-                        previous,
-                        coefficients.decay,
-                        &pulls,
-                        &mut rng,
-                        velocity_lower,
-                        velocity_upper,
-                        bounds,
-                        next,
-                    );
-                } else {
-                    update_velocity(
-                        velocity,
-                        previous,
-                        coefficients.decay,
-                        &pulls,
-                        p.random_draws,
-                        &mut rng,
-                    );
-                    clamp_velocity(velocity, velocity_lower, velocity_upper);
-                    advance_position(previous, velocity, bounds, next);
-                }
-            } else {
-                let view = FollowerView {
-                    rank,
-                    order: ranking.order(),
-                    previous: &positions[..n * d],
-                    dimension: d,
-                    bounds,
-                };
-                hierarchy.follow(&view, next, &mut rng);
-            }
-            // Step 5 (seed §5 Step 7): evaluate, re-create, greedy retention.
-            let mut violation = evaluator.evaluate_to(next, candidate)?;
-            // (A feasible candidate is never re-created: skip the call.)
-            if violation > 0.0 {
-                violation = recreate_while_infeasible(
-                    next,
-                    candidate,
-                    violation,
-                    p.recreation_limit,
-                    |x| bounds.sample_into(&mut rng, x),
-                    |x, f| evaluator.evaluate_recreation_to(x, f),
-                )?
-                .0;
-            }
-            let old = &objectives[i * m..(i + 1) * m];
-            if keeps_old_state(old, violations[i], candidate, violation) {
-                next.copy_from_slice(&positions[i * d..(i + 1) * d]);
-            } else {
-                objectives[i * m..(i + 1) * m].copy_from_slice(candidate);
-                violations[i] = violation;
-                fresh[i] = true;
-            }
-        }
-        // Step 6: delete the N_d worst ranks, keep the others in index order.
-        // X^{Nc} is compacted in place and becomes the current positions.
-        let mut kept = 0;
-        for i in 0..n {
-            if ranking.rank()[i] > survivors {
-                continue;
-            }
-            if kept != i {
-                next_positions.copy_within(i * d..(i + 1) * d, kept * d);
-                velocities.copy_within(i * d..(i + 1) * d, kept * d);
-                objectives.copy_within(i * m..(i + 1) * m, kept * m);
-                violations[kept] = violations[i];
-                fresh[kept] = fresh[i];
-            }
-            kept += 1;
-        }
-        n = kept;
+        doomed.clear();
+        doomed.extend_from_slice(&ranking.order()[survivors..n]);
+        doomed.sort_unstable();
+        copy_surviving_rows(&positions[..n * d], next_positions, d, n, doomed);
+        delete_rows(velocities, d, n, doomed);
+        delete_rows(objectives, m, n, doomed);
+        delete_rows(violations, 1, n, doomed);
+        delete_rows(fresh, 1, n, doomed);
+        // Steps 3-5.
+        let round = Round {
+            leaders: hierarchy.leaders(n),
+            survivors,
+            coefficients: LeaderCoefficients::at(
+                nc,
+                p.max_iterations,
+                p.map_compass_factor,
+                p.transition_factor,
+            ),
+            landmark,
+            archive_decisions: archive.decision_matrix(),
+            global_best,
+            evaluations_allowed: budget
+                .remaining_evaluations(evaluator.counts())
+                .unwrap_or(u64::MAX),
+        };
+        let out_of_budget = fly_round(
+            p,
+            hierarchy,
+            &shape,
+            &round,
+            &ranking.rank()[..n],
+            ranking.order(),
+            &positions[..n * d],
+            Rows {
+                positions: &mut next_positions[..survivors * d],
+                velocities: &mut velocities[..survivors * d],
+                objectives: &mut objectives[..survivors * m],
+                violations: &mut violations[..survivors],
+                fresh: &mut fresh[..survivors],
+            },
+            candidate,
+            &mut evaluator,
+            &mut rng,
+        )?;
+        n = survivors;
         std::mem::swap(positions, next_positions);
         iteration += 1;
         observe(
@@ -466,6 +420,246 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
     })
 }
 
+/// What every update of a run needs to know of the problem.
+struct Shape<'a> {
+    dimension: usize,
+    objectives: usize,
+    bounds: &'a Bounds,
+    velocity_lower: &'a [f64],
+    velocity_upper: &'a [f64],
+}
+
+/// The constants of one round's updates (Steps 3-5).
+struct Round<'a> {
+    /// `L`: the pigeons of rank `<= leaders` are general leaders.
+    leaders: usize,
+    /// `N - N_d`: the pigeons of rank `> survivors` are doomed.
+    survivors: usize,
+    coefficients: LeaderCoefficients,
+    /// `X_center` (Eq. 18).
+    landmark: &'a [f64],
+    /// The archive's decision vectors, row-major (the archive does not change
+    /// during the updates).
+    archive_decisions: &'a [f64],
+    /// The archive index of `X_g` drawn for the round.
+    global_best: usize,
+    /// Base evaluations the budget still allows (`u64::MAX`: unlimited).
+    evaluations_allowed: u64,
+}
+
+/// The surviving pigeons' state, compacted: row `k` belongs to the `k`-th
+/// surviving pigeon in index order. On entry it holds `X^{Nc-1}` and the
+/// pigeons' velocities, objectives, violations and archive flags; each
+/// update rewrites its row.
+struct Rows<'a> {
+    positions: &'a mut [f64],
+    velocities: &'a mut [f64],
+    objectives: &'a mut [f64],
+    violations: &'a mut [f64],
+    fresh: &'a mut [bool],
+}
+
+/// Steps 3-5 of one round: every surviving pigeon, in index order, is
+/// updated (a leader by Eqs. 19-20, a follower by the hierarchy's rule),
+/// evaluated, re-created while infeasible and retained greedily. Returns
+/// whether the budget ran out before every survivor was updated (the rest
+/// keep their state).
+///
+/// A function of its own: the engine's round loop around it keeps many
+/// buffers alive, and this inner loop gets the registers to itself.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn fly_round<H: Hierarchy + ?Sized>(
+    p: &MpioParams,
+    hierarchy: &H,
+    shape: &Shape<'_>,
+    round: &Round<'_>,
+    ranks: &[usize],
+    order: &[usize],
+    previous_positions: &[f64],
+    rows: Rows<'_>,
+    candidate: &mut [f64],
+    evaluator: &mut Evaluator<'_>,
+    rng: &mut LoftRng,
+) -> Result<bool, EvaluationError> {
+    let (d, m, bounds) = (shape.dimension, shape.objectives, shape.bounds);
+    let global_best_per_pigeon = p.global_best_draw == GlobalBestDraw::PerPigeon;
+    let archive_len = round.archive_decisions.len() / d;
+    // Every per-dimension slice cut to `d` once, for the leaders' flights.
+    let limits = FlightLimits {
+        velocity_lower: &shape.velocity_lower[..d],
+        velocity_upper: &shape.velocity_upper[..d],
+        lower: &bounds.lower()[..d],
+        upper: &bounds.upper()[..d],
+    };
+    let landmark = &round.landmark[..d];
+    let archive_member = |i: usize| &round.archive_decisions[i * d..(i + 1) * d];
+    // `X_g`: drawn once for the round, or per leader below.
+    let mut global_best = archive_member(round.global_best);
+    let follower_view = FollowerView {
+        rank: 0,
+        order,
+        previous: previous_positions,
+        dimension: d,
+        bounds,
+    };
+    let mut kept = rows
+        .positions
+        .chunks_exact_mut(d)
+        .zip(rows.velocities.chunks_exact_mut(d))
+        .zip(rows.objectives.chunks_exact_mut(m))
+        .zip(rows.violations.iter_mut().zip(rows.fresh.iter_mut()));
+    let mut evaluated = 0u64;
+    for (&rank, previous) in ranks.iter().zip(previous_positions.chunks_exact(d)) {
+        if rank > round.survivors {
+            continue; // doomed: already deleted
+        }
+        if evaluated == round.evaluations_allowed {
+            return Ok(true);
+        }
+        // As many rows as survivors: never `None`.
+        let Some((((next, velocity), old_objectives), (old_violation, fresh))) = kept.next() else {
+            break;
+        };
+        if rank <= round.leaders {
+            if global_best_per_pigeon {
+                global_best = archive_member(rng.random_range(0..archive_len));
+            }
+            // Eqs. 19-20: velocity, its clamp, the clamped position.
+            let pulls = [
+                Pull {
+                    target: global_best,
+                    weight: round.coefficients.global_best_weight,
+                },
+                Pull {
+                    target: landmark,
+                    weight: round.coefficients.landmark_weight,
+                },
+            ];
+            if p.random_draws == RandomDraws::PerPigeon {
+                fly_leader(
+                    velocity,
+                    previous,
+                    round.coefficients.decay,
+                    &pulls,
+                    rng,
+                    &limits,
+                    next,
+                );
+            } else {
+                update_velocity(
+                    velocity,
+                    previous,
+                    round.coefficients.decay,
+                    &pulls,
+                    p.random_draws,
+                    rng,
+                );
+                clamp_velocity(velocity, shape.velocity_lower, shape.velocity_upper);
+                advance_position(previous, velocity, bounds, next);
+            }
+        } else {
+            follow(hierarchy, &follower_view, rank, next, rng);
+        }
+        // Step 5 (seed §5 Step 7): evaluate, re-create, greedy retention.
+        evaluated += 1;
+        let mut violation = evaluator.evaluate_to(next, candidate)?;
+        // (A feasible candidate is never re-created: skip the call.)
+        if violation > 0.0 {
+            violation = recreate_while_infeasible(
+                next,
+                candidate,
+                violation,
+                p.recreation_limit,
+                |x| sample_box(rng, bounds.lower(), bounds.upper(), x),
+                |x, f| evaluator.evaluate_recreation_to(x, f),
+            )?
+            .0;
+        }
+        if keeps_old_state(old_objectives, *old_violation, candidate, violation) {
+            next.copy_from_slice(previous);
+        } else {
+            copy_short_row(old_objectives, candidate);
+            *old_violation = violation;
+            *fresh = true;
+        }
+    }
+    Ok(false)
+}
+
+/// A follower's update by the hierarchy's rule, out of the leaders' way:
+/// in the modified MPIO most pigeons are leaders (`p1 = 0.9` in Table 2),
+/// and keeping the call out of line leaves the registers of the update loop
+/// to the leaders' path.
+#[cold]
+#[inline(never)]
+fn follow<H: Hierarchy + ?Sized>(
+    hierarchy: &H,
+    view: &FollowerView<'_>,
+    rank: usize,
+    position: &mut [f64],
+    rng: &mut LoftRng,
+) {
+    hierarchy.follow(&FollowerView { rank, ..*view }, position, rng);
+}
+
+/// A uniform random point of the box `[lower, upper]` into `x`: exactly
+/// [`Bounds::sample_into`] (per variable one draw `u`, then
+/// `lower + u · (upper - lower)`), with the bounds iterated instead of
+/// indexed.
+#[inline]
+fn sample_box(rng: &mut LoftRng, lower: &[f64], upper: &[f64], x: &mut [f64]) {
+    for ((v, &lo), &hi) in x.iter_mut().zip(lower).zip(upper) {
+        let u: f64 = rng.random();
+        *v = lo + u * (hi - lo);
+    }
+}
+
+/// Writes the rows of the row-major `source` (`rows` rows of `width`) that
+/// are not in `doomed` (ascending, distinct) into the first rows of
+/// `destination`, in order: one copy per run of surviving rows.
+fn copy_surviving_rows<T: Copy>(
+    source: &[T],
+    destination: &mut [T],
+    width: usize,
+    rows: usize,
+    doomed: &[usize],
+) {
+    let mut from = 0;
+    let mut to = 0;
+    for &end in doomed.iter().chain(std::iter::once(&rows)) {
+        let len = (end - from) * width;
+        destination[to..to + len].copy_from_slice(&source[from * width..end * width]);
+        to += len;
+        from = end + 1;
+    }
+}
+
+/// Deletes the rows `doomed` (ascending, distinct, all `< rows`) of the
+/// row-major `buffer` of `rows` rows of `width`: the other rows move up, in
+/// order, one move per run of surviving rows.
+fn delete_rows<T: Copy>(buffer: &mut [T], width: usize, rows: usize, doomed: &[usize]) {
+    for (k, &row) in doomed.iter().enumerate() {
+        let end = doomed.get(k + 1).map_or(rows, |&next| next);
+        // The rows between the k-th and the next doomed row move up by k + 1.
+        buffer.copy_within((row + 1) * width..end * width, (row - k) * width);
+    }
+}
+
+/// `destination.copy_from_slice(source)` with two values (two objectives,
+/// the common case) written out: a `memcpy` call costs more than the copy.
+///
+/// # Panics
+/// If the lengths differ.
+#[inline(always)]
+fn copy_short_row(destination: &mut [f64], source: &[f64]) {
+    if let ([d0, d1], [s0, s1]) = (&mut *destination, source) {
+        (*d0, *d1) = (*s0, *s1);
+    } else {
+        destination.copy_from_slice(source);
+    }
+}
+
 /// `buffer` with exactly `len` copies of `value` (keeping its capacity).
 fn reset<T: Clone>(buffer: &mut Vec<T>, len: usize, value: T) {
     buffer.clear();
@@ -492,4 +686,49 @@ fn observe(
         objective_values,
         violations,
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// Deleting rows by runs and copying the surviving rows by runs both
+        /// equal the plain filter of the rows (any set of doomed rows,
+        /// including none, all, the first, the last and neighbours).
+        #[test]
+        fn run_wise_deletion_equals_the_row_filter(
+            rows in 0usize..12,
+            width in 1usize..4,
+            doomed_mask in proptest::collection::vec(any::<bool>(), 12),
+        ) {
+            let doomed: Vec<usize> = (0..rows).filter(|&r| doomed_mask[r]).collect();
+            let source: Vec<u32> = (0..(rows * width) as u32).collect();
+            let expected: Vec<u32> = source
+                .chunks_exact(width)
+                .enumerate()
+                .filter(|(r, _)| !doomed.contains(r))
+                .flat_map(|(_, row)| row.iter().copied())
+                .collect();
+            let mut in_place = source.clone();
+            delete_rows(&mut in_place, width, rows, &doomed);
+            prop_assert_eq!(&in_place[..expected.len()], &expected[..]);
+            let mut copied = vec![u32::MAX; source.len()];
+            copy_surviving_rows(&source, &mut copied, width, rows, &doomed);
+            prop_assert_eq!(&copied[..expected.len()], &expected[..]);
+            // Nothing beyond the survivors is written.
+            prop_assert!(copied[expected.len()..].iter().all(|&v| v == u32::MAX));
+        }
+    }
+
+    #[test]
+    fn short_row_copy_takes_every_length() {
+        for len in 0..6 {
+            let source: Vec<f64> = (0..len).map(f64::from).collect();
+            let mut destination = vec![-1.0; len as usize];
+            copy_short_row(&mut destination, &source);
+            assert_eq!(destination, source);
+        }
+    }
 }

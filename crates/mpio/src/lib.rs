@@ -56,9 +56,9 @@ pub use algorithm::BasicMpio;
 pub use errors::{MpioError, PioError};
 pub use hyperparams::{GlobalBestDraw, MpioParams, ValidMpioParams, VelocityScaling};
 pub use operators::{
-    advance_position, clamp_velocity, fly_leader_per_pigeon, halve_ceiling, landmark_mean,
-    landmark_move, log_blend, update_velocity, weighted_center, LeaderCoefficients, Pull,
-    RandomDraws,
+    advance_position, clamp_position, clamp_velocity, fly_leader_per_pigeon, halve_ceiling,
+    landmark_mean, landmark_move, log_blend, update_velocity, weighted_center, LeaderCoefficients,
+    Pull, RandomDraws,
 };
 pub use pio::{Pio, PioOutcome};
 pub use pio_params::{LandmarkSchedule, PioParams, ValidPioParams};

@@ -200,12 +200,44 @@ pub fn fly_leader_per_pigeon<U: UniformSource + ?Sized>(
     bounds: &Bounds,
     next: &mut [f64],
 ) {
+    let limits = FlightLimits {
+        velocity_lower: lower,
+        velocity_upper: upper,
+        lower: bounds.lower(),
+        upper: bounds.upper(),
+    };
+    fly_leader(velocity, previous, decay, pulls, uniforms, &limits, next);
+}
+
+/// The limits a general leader's flight applies (Eq. 20): `[V_L, V_U]` and
+/// `[X_L, X_U]`, one value per dimension each.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FlightLimits<'a> {
+    pub(crate) velocity_lower: &'a [f64],
+    pub(crate) velocity_upper: &'a [f64],
+    pub(crate) lower: &'a [f64],
+    pub(crate) upper: &'a [f64],
+}
+
+/// The body of [`fly_leader_per_pigeon`]. The engine calls it with every
+/// slice cut to the dimension once per round, so that the length checks
+/// below fold away in its inner loop.
+#[inline(always)]
+pub(crate) fn fly_leader<U: UniformSource + ?Sized>(
+    velocity: &mut [f64],
+    previous: &[f64],
+    decay: f64,
+    pulls: &[Pull<'_>; 2],
+    uniforms: &mut U,
+    limits: &FlightLimits<'_>,
+    next: &mut [f64],
+) {
     let d = velocity.len();
     // Equal lengths up front, so the loop below has no bounds checks.
     let (previous, next) = (&previous[..d], &mut next[..d]);
-    let (lower, upper) = (&lower[..d], &upper[..d]);
+    let (lower, upper) = (&limits.velocity_lower[..d], &limits.velocity_upper[..d]);
     let (global, landmark) = (&pulls[0].target[..d], &pulls[1].target[..d]);
-    let (x_lower, x_upper) = (&bounds.lower()[..d], &bounds.upper()[..d]);
+    let (x_lower, x_upper) = (&limits.lower[..d], &limits.upper[..d]);
     let scale_global = uniforms.next_uniform() * pulls[0].weight;
     let scale_landmark = uniforms.next_uniform() * pulls[1].weight;
     for k in 0..d {
@@ -220,7 +252,7 @@ pub fn fly_leader_per_pigeon<U: UniformSource + ?Sized>(
             v = upper[k];
         }
         velocity[k] = v;
-        next[k] = (x + v).max(x_lower[k]).min(x_upper[k]);
+        next[k] = clamp_position(x + v, x_lower[k], x_upper[k]);
     }
 }
 
@@ -241,9 +273,36 @@ pub fn advance_position(previous: &[f64], velocity: &[f64], bounds: &Bounds, nex
     debug_assert!(previous.len() == velocity.len() && previous.len() == next.len());
     let limits = bounds.lower().iter().zip(bounds.upper());
     for (((n, &x), &v), (&lo, &hi)) in next.iter_mut().zip(previous).zip(velocity).zip(limits) {
-        // max/min rather than f64::clamp: no lo <= hi assertion in the inner
-        // loop (Bounds guarantees it); positions and velocities are finite.
-        *n = (x + v).max(lo).min(hi);
+        *n = clamp_position(x + v, lo, hi);
+    }
+}
+
+/// `value.max(lower).min(upper)`, the clamp of a moved position into its
+/// bounds (Eq. 20), written as the two comparisons it stands for: a NaN
+/// `value` gives `lower` (as `f64::max` does), and of two equal values the
+/// one kept is `value` (`f64::max` and `f64::min` leave the sign of a zero
+/// tie open; x86-64 code for them keeps `value` as well, so the result is
+/// the same bit for bit). Not `f64::clamp`: no `lower <= upper` assertion in
+/// the inner loop (the bounds are checked), and not `max`/`min`: their NaN
+/// handling costs five extra instructions each, while the comparisons
+/// compile to a compare-and-select and a single `minsd`.
+///
+/// ```
+/// use loft_mpio::clamp_position;
+/// assert_eq!(clamp_position(1.5, 0.0, 1.0), 1.0);
+/// assert_eq!(clamp_position(-0.5, 0.0, 1.0), 0.0);
+/// assert_eq!(clamp_position(0.25, 0.0, 1.0), 0.25);
+/// assert_eq!(clamp_position(f64::NAN, 0.0, 1.0), 0.0);
+/// ```
+#[inline(always)]
+pub fn clamp_position(value: f64, lower: f64, upper: f64) -> f64 {
+    // `!(value < lower)`, not `value > lower`: NaN must fall to `lower`.
+    let raised = if value >= lower { value } else { lower };
+    // `raised` is not NaN here (`lower` is finite).
+    if upper < raised {
+        upper
+    } else {
+        raised
     }
 }
 
@@ -453,7 +512,41 @@ mod tests {
         assert_eq!(c, [7.0]);
     }
 
+    #[test]
+    fn clamp_position_keeps_the_value_on_a_zero_tie() {
+        assert_eq!(
+            clamp_position(-0.0, 0.0, 1.0).to_bits(),
+            (-0.0f64).to_bits()
+        );
+        assert_eq!(clamp_position(0.0, -1.0, -0.0).to_bits(), 0.0f64.to_bits());
+        assert_eq!(clamp_position(f64::INFINITY, 0.0, 1.0), 1.0);
+        assert_eq!(clamp_position(f64::NEG_INFINITY, 0.0, 1.0), 0.0);
+    }
+
     proptest::proptest! {
+        /// `clamp_position` is `value.max(lower).min(upper)` for every value
+        /// (NaN, infinities, subnormals included): the same number always,
+        /// the same bits unless `value` ties a bound with the other zero sign
+        /// (where `f64::max`/`min` leave the sign open).
+        #[test]
+        fn clamp_position_is_max_then_min(
+            value in proptest::num::f64::ANY,
+            a in -3.0f64..3.0,
+            b in -3.0f64..3.0,
+            pick in 0usize..4,
+        ) {
+            let (lower, upper) = if a <= b { (a, b) } else { (b, a) };
+            // Also values exactly on the bounds.
+            let value = [value, lower, upper, -value][pick];
+            let ours = clamp_position(value, lower, upper);
+            let reference = value.max(lower).min(upper);
+            proptest::prop_assert_eq!(ours, reference);
+            let zero_tie = ours == 0.0 && (value == lower || value == upper);
+            if !zero_tie {
+                proptest::prop_assert_eq!(ours.to_bits(), reference.to_bits());
+            }
+        }
+
         /// The fused leader flight is bit-identical to the three operators
         /// in sequence (velocities beyond the limits, positions beyond the
         /// bounds, both pulls), and consumes the same two draws.

@@ -69,5 +69,43 @@ pub fn keeps_old_state(
     new_objectives: &[f64],
     new_violation: f64,
 ) -> bool {
+    if let ([a0, a1], [b0, b1], true, true) = (
+        old_objectives,
+        new_objectives,
+        old_violation == 0.0,
+        new_violation == 0.0,
+    ) {
+        // Both feasible with two objectives (the common case): `dominates`
+        // with its loop written out, the same comparisons in the same order
+        // (`!(a > b)`, not `a <= b`: a NaN is "not worse" there as well).
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        return !(a0 > b0) && !(a1 > b1) && (a0 < b0 || a1 < b1);
+    }
     constrained_dominates(old_objectives, old_violation, new_objectives, new_violation)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    proptest::proptest! {
+        /// The two-objective shortcut is constrained domination, for any
+        /// values (NaN, infinities, signed zeros and equal values included).
+        #[test]
+        fn keeps_old_state_is_constrained_domination(
+            a in proptest::array::uniform2(proptest::num::f64::ANY),
+            b in proptest::array::uniform2(proptest::num::f64::ANY),
+            small in proptest::array::uniform4(-1i8..=1),
+            cv in proptest::array::uniform2(proptest::prop_oneof![proptest::strategy::Just(0.0), 0.0f64..1.0]),
+        ) {
+            // Many ties: half the cases use values from {-1, 0, 1}.
+            let tie = |i: usize| f64::from(small[i]);
+            for (old, new) in [(a, b), ([tie(0), tie(1)], [tie(2), tie(3)])] {
+                proptest::prop_assert_eq!(
+                    keeps_old_state(&old, cv[0], &new, cv[1]),
+                    constrained_dominates(&old, cv[0], &new, cv[1])
+                );
+            }
+        }
+    }
 }
