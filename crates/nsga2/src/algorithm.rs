@@ -2,7 +2,7 @@
 //! [`loft_core::Optimizer`].
 
 use loft_core::{
-    rng_from_seed, Bounds, Budget, Evaluation, EvaluationError, Evaluator, IterationView, Observer,
+    rng_from_seed, Bounds, Budget, EvaluationError, Evaluator, IterationView, Observer,
     OptimizeError, Outcome, Population, Problem, ProblemError,
 };
 use loft_pareto::{ObjectiveMatrix, ParetoError, SortAlgorithm};
@@ -10,9 +10,11 @@ use rand::Rng;
 
 use crate::errors::Nsga2Error;
 use crate::operators::{
-    polynomial_mutation_bounded, polynomial_mutation_unscaled, sbx_bounded, sbx_unbounded,
+    polynomial_mutation_bounded_indexed, polynomial_mutation_unscaled, sbx_bounded_indexed,
+    sbx_unbounded, DistributionIndex,
 };
 use crate::params::{Nsga2Flavor, Nsga2Params, ValidNsga2Params};
+use crate::rows::copy_row;
 use crate::selection::{
     deb_tournament, for_each_deb_pair, seshadri_tournament_selection, two_permutations,
     RankedPopulation,
@@ -148,6 +150,9 @@ struct Run<'a> {
     dimension: usize,
     objectives: usize,
     max_offspring: usize,
+    /// The powers of `η_c` and `η_m` the Deb operators need, once per run.
+    crossover_index: DistributionIndex,
+    mutation_index: DistributionIndex,
     workspace: &'a mut Workspace,
 }
 
@@ -190,13 +195,7 @@ impl<'a> Run<'a> {
                 ),
             }));
         }
-        workspace.prepare(
-            params,
-            dimension,
-            objectives,
-            problem.constraints(),
-            sort_algorithm,
-        );
+        workspace.prepare(params, dimension, objectives, sort_algorithm);
         Ok(Self {
             params,
             evaluator,
@@ -207,6 +206,8 @@ impl<'a> Run<'a> {
             dimension,
             objectives,
             max_offspring: params.max_offspring(),
+            crossover_index: DistributionIndex::new(params.crossover_eta()),
+            mutation_index: DistributionIndex::new(params.mutation_eta()),
             workspace,
         })
     }
@@ -255,25 +256,23 @@ impl<'a> Run<'a> {
         Ok(self.into_outcome(generations))
     }
 
-    /// Evaluates row `row` of the current generation.
+    /// Evaluates row `row` of the current generation, straight into its
+    /// objective row.
     fn evaluate_row(&mut self, row: usize) -> Result<(), OptimizeError> {
         let (d, m) = (self.dimension, self.objectives);
-        let ws = &mut *self.workspace;
-        let (g, out) = (&mut ws.current, &mut ws.evaluation);
-        // Sized by `Workspace::prepare`; the fallback only restates that size.
-        let constraints = self.evaluator.problem().constraints();
-        let out = out.get_or_insert_with(|| Evaluation::new(m, constraints));
-        self.evaluator
-            .evaluate(&g.decisions[row * d..(row + 1) * d], out)?;
-        g.objective_values[row * m..(row + 1) * m].copy_from_slice(out.objectives());
+        let g = &mut self.workspace.current;
+        let violation = self.evaluator.evaluate_to(
+            &g.decisions[row * d..(row + 1) * d],
+            &mut g.objective_values[row * m..(row + 1) * m],
+        )?;
         // A sum of finite constraint values can overflow to +∞; it is the worst
         // violation either way, and the sort needs finite values.
-        g.violations[row] = out.violation().min(f64::MAX);
+        g.violations[row] = violation.min(f64::MAX);
         Ok(())
     }
 
-    /// Keeps the best `Num` of the first `count` rows, moving them (front by
-    /// front) into rows `0..Num` with their ranks and crowding distances.
+    /// Keeps the best `Num` of the first `count` rows, moving them (best
+    /// first, [LN14]) into rows `0..Num` with their ranks and crowding distances.
     fn survive(&mut self, count: usize) -> Result<(), OptimizeError> {
         let (n, d, m) = (self.population, self.dimension, self.objectives);
         let problem = self.evaluator.problem().name();
@@ -286,9 +285,14 @@ impl<'a> Run<'a> {
         let ws = &mut *self.workspace;
         let (from, to) = (&ws.current, &mut ws.next);
         for (i, &s) in ws.survival.selected().iter().enumerate() {
-            to.decisions[i * d..(i + 1) * d].copy_from_slice(&from.decisions[s * d..(s + 1) * d]);
-            to.objective_values[i * m..(i + 1) * m]
-                .copy_from_slice(&from.objective_values[s * m..(s + 1) * m]);
+            copy_row(
+                &mut to.decisions[i * d..(i + 1) * d],
+                &from.decisions[s * d..(s + 1) * d],
+            );
+            copy_row(
+                &mut to.objective_values[i * m..(i + 1) * m],
+                &from.objective_values[s * m..(s + 1) * m],
+            );
             to.violations[i] = from.violations[s];
         }
         to.rank.copy_from_slice(ws.survival.selected_rank());
@@ -302,10 +306,7 @@ impl<'a> Run<'a> {
     /// discarded unevaluated). Returns `Num`.
     fn deb_offspring<R: Rng + ?Sized>(&mut self, limit: usize, rng: &mut R) -> usize {
         let (n, d, m) = (self.population, self.dimension, self.objectives);
-        let (eta_c, p_c) = (
-            self.params.crossover_eta(),
-            self.params.crossover_probability(),
-        );
+        let (eta_c, p_c) = (&self.crossover_index, self.params.crossover_probability());
         let bounds = self.bounds;
         two_permutations(
             &mut self.workspace.scratch_a,
@@ -329,7 +330,7 @@ impl<'a> Run<'a> {
             |(rng, _), a, b| deb_tournament(ranked, a, b, *rng),
             |(rng, children), pair, p1, p2| {
                 let (c1, c2) = children[2 * pair * d..(2 * pair + 2) * d].split_at_mut(d);
-                sbx_bounded(
+                sbx_bounded_indexed(
                     &parents[p1 * d..(p1 + 1) * d],
                     &parents[p2 * d..(p2 + 1) * d],
                     bounds,
@@ -343,11 +344,11 @@ impl<'a> Run<'a> {
         );
         let (rng, children) = state;
         let (eta_m, p_m) = (
-            self.params.mutation_eta(),
+            &self.mutation_index,
             self.params.mutation_probability_for(d),
         );
         for child in children.chunks_exact_mut(d).take(limit) {
-            polynomial_mutation_bounded(child, bounds, eta_m, p_m, rng);
+            polynomial_mutation_bounded_indexed(child, bounds, eta_m, p_m, rng);
         }
         n
     }

@@ -50,6 +50,8 @@ mod algorithm;
 mod errors;
 mod operators;
 mod params;
+mod root;
+mod rows;
 mod selection;
 mod survival;
 mod workspace;

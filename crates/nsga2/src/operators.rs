@@ -14,6 +14,9 @@
 use loft_core::Bounds;
 use rand::Rng;
 
+use crate::root::root21;
+use crate::rows::copy_row;
+
 /// Deb's `EPS`: parent values closer than this are not crossed (spec §5.4).
 pub const SBX_EPSILON: f64 = 1e-14;
 
@@ -23,7 +26,7 @@ pub const SBX_VARIABLE_PROBABILITY: f64 = 0.5;
 /// The powers of a distribution index `η` that the operators need,
 /// precomputed once per operator call.
 #[derive(Debug, Clone, Copy)]
-struct DistributionIndex {
+pub(crate) struct DistributionIndex {
     /// `η + 1`.
     plus_one: f64,
     /// `η + 1` as an integer, when it is one (η = 20 in the paper and in
@@ -34,7 +37,7 @@ struct DistributionIndex {
 }
 
 impl DistributionIndex {
-    fn new(eta: f64) -> Self {
+    pub(crate) fn new(eta: f64) -> Self {
         let plus_one = eta + 1.0;
         let integer = (plus_one <= 64.0 && plus_one == plus_one.trunc()).then_some(plus_one as i32);
         Self {
@@ -44,23 +47,57 @@ impl DistributionIndex {
         }
     }
 
-    /// `x^(η + 1)`: `powi` for an integer exponent (ten times faster than
-    /// `powf` here, equal to it to a few ulps), `powf` otherwise.
+    /// `x^(η + 1)`: for an integer exponent the products of `f64::powi`
+    /// (ten times faster than `powf` here, equal to it to a few ulps), `powf`
+    /// otherwise.
     #[inline]
     fn power(&self, x: f64) -> f64 {
         match self.integer {
-            Some(k) => x.powi(k),
+            // η = 20 (Deb's default, Table 2): the binary method's six
+            // products for 21 = 10101₂, as `powi_inline` would multiply.
+            Some(21) => {
+                let x4 = (x * x) * (x * x);
+                let x16 = (x4 * x4) * (x4 * x4);
+                (x * x4) * x16
+            }
+            Some(k) => powi_inline(x, k),
             None => x.powf(self.plus_one),
         }
     }
 
-    /// `x^(1/(η + 1))` for `x >= 0`, as `exp(ln x / (η + 1))`: about twice as
-    /// fast as `powf` here, and within `|ln x|·2⁻⁵³` of it relatively (below
-    /// `5e-15` for every argument the operators produce, `x` in
-    /// `[2⁻⁵³, 2⁵³]`); `x = 0` gives 0.
+    /// `x^(1/(η + 1))` for `x >= 0`. For `η = 20` (Deb's default and Table 2)
+    /// [`root21`], within 3 ulps and without libm (\[LN15\]); otherwise
+    /// `exp(ln x / (η + 1))`, about twice as fast as `powf` here and within
+    /// `|ln x|·2⁻⁵³` of it relatively (below `5e-15` for every argument the
+    /// operators produce, `x` in `[2⁻⁵³, 2⁵³]`). `x = 0` gives 0.
     #[inline]
     fn root(&self, x: f64) -> f64 {
-        (x.ln() * self.inverse).exp()
+        if self.integer == Some(21) {
+            root21(x)
+        } else {
+            (x.ln() * self.inverse).exp()
+        }
+    }
+}
+
+/// `x^k` for `1 <= k`, by the binary method with exactly the products (and
+/// their order) of compiler-builtins' `__powidf2`, which `f64::powi` calls for
+/// an exponent known only at run time: the same value bit for bit, without
+/// the call (the operators take ~1,700 powers per paper-size NSGA-II call).
+#[inline]
+fn powi_inline(mut x: f64, k: i32) -> f64 {
+    debug_assert!(k >= 1);
+    let mut k = k as u32;
+    let mut product = 1.0;
+    loop {
+        if k & 1 != 0 {
+            product *= x;
+        }
+        k >>= 1;
+        if k == 0 {
+            return product;
+        }
+        x *= x;
     }
 }
 
@@ -240,29 +277,57 @@ pub fn sbx_bounded<R: Rng + ?Sized>(
     child2: &mut [f64],
     rng: &mut R,
 ) {
-    child1.copy_from_slice(parent1);
-    child2.copy_from_slice(parent2);
+    sbx_bounded_indexed(
+        parent1,
+        parent2,
+        bounds,
+        &DistributionIndex::new(eta_c),
+        crossover_probability,
+        child1,
+        child2,
+        rng,
+    );
+}
+
+/// [`sbx_bounded`] with the distribution index's powers computed once per run.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn sbx_bounded_indexed<R: Rng + ?Sized>(
+    parent1: &[f64],
+    parent2: &[f64],
+    bounds: &Bounds,
+    eta_c: &DistributionIndex,
+    crossover_probability: f64,
+    child1: &mut [f64],
+    child2: &mut [f64],
+    rng: &mut R,
+) {
+    copy_row(child1, parent1);
+    copy_row(child2, parent2);
     if rng.random::<f64>() >= crossover_probability {
         return;
     }
     let (lower, upper) = (bounds.lower(), bounds.upper());
-    let eta_c = DistributionIndex::new(eta_c);
-    for i in 0..parent1.len() {
+    let variables = parent1
+        .iter()
+        .zip(parent2)
+        .zip(lower.iter().zip(upper))
+        .zip(child1.iter_mut().zip(child2.iter_mut()));
+    for (((&x1, &x2), (&lower, &upper)), (child1, child2)) in variables {
         if rng.random::<f64>() > SBX_VARIABLE_PROBABILITY {
             continue;
         }
-        let (x1, x2) = (parent1[i], parent2[i]);
         if (x1 - x2).abs() <= SBX_EPSILON {
             continue;
         }
         let u: f64 = rng.random();
-        let (c1, c2) = sbx_bounded_pair(x1, x2, lower[i], upper[i], &eta_c, u);
+        let (c1, c2) = sbx_bounded_pair(x1, x2, lower, upper, eta_c, u);
         if rng.random::<f64>() <= 0.5 {
-            child1[i] = c2;
-            child2[i] = c1;
+            *child1 = c2;
+            *child2 = c1;
         } else {
-            child1[i] = c1;
-            child2[i] = c2;
+            *child1 = c1;
+            *child2 = c2;
         }
     }
 }
@@ -286,14 +351,32 @@ pub fn polynomial_mutation_bounded<R: Rng + ?Sized>(
     mutation_probability: f64,
     rng: &mut R,
 ) {
-    let (lower, upper) = (bounds.lower(), bounds.upper());
-    let eta_m = DistributionIndex::new(eta_m);
-    for (i, y) in x.iter_mut().enumerate() {
+    polynomial_mutation_bounded_indexed(
+        x,
+        bounds,
+        &DistributionIndex::new(eta_m),
+        mutation_probability,
+        rng,
+    );
+}
+
+/// [`polynomial_mutation_bounded`] with the distribution index's powers
+/// computed once per run.
+#[inline]
+pub(crate) fn polynomial_mutation_bounded_indexed<R: Rng + ?Sized>(
+    x: &mut [f64],
+    bounds: &Bounds,
+    eta_m: &DistributionIndex,
+    mutation_probability: f64,
+    rng: &mut R,
+) {
+    let variables = x.iter_mut().zip(bounds.lower().iter().zip(bounds.upper()));
+    for (y, (&lower, &upper)) in variables {
         if rng.random::<f64>() >= mutation_probability {
             continue;
         }
         let u: f64 = rng.random();
-        *y = mutate_bounded(*y, lower[i], upper[i], &eta_m, u);
+        *y = mutate_bounded(*y, lower, upper, eta_m, u);
     }
 }
 
@@ -428,6 +511,39 @@ mod tests {
                 );
                 let (r, s) = (index.root(x), x.powf(1.0 / (eta + 1.0)));
                 assert!((r - s).abs() <= 1e-14 * s, "{x}^1/({eta}+1): {r} vs {s}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_power_21_is_powi_bit_for_bit() {
+        let index = DistributionIndex::new(20.0);
+        for x in [
+            0.0,
+            1e-15,
+            0.123_456_789,
+            0.5,
+            0.999_999,
+            1.0,
+            1.000_001,
+            1.5,
+            3.0,
+        ] {
+            let k = std::hint::black_box(21);
+            assert_eq!(index.power(x).to_bits(), x.powi(k).to_bits(), "{x}");
+        }
+    }
+
+    #[test]
+    fn inline_powers_equal_powi_bit_for_bit() {
+        // `black_box` keeps the exponent a run-time value, so `powi` calls
+        // `__powidf2` as it does in the operators.
+        for k in 1..=64 {
+            for x in [
+                0.0, 1e-300, 1.1e-16, 0.3, 0.5, 0.999_999, 1.0, 1.000_001, 1.5, 7.0, 1e10,
+            ] {
+                let k = std::hint::black_box(k);
+                assert_eq!(powi_inline(x, k).to_bits(), x.powi(k).to_bits(), "{x}^{k}");
             }
         }
     }

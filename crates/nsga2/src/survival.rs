@@ -1,25 +1,21 @@
 //! Elitist (μ + λ) survival: constrained fronts, then crowding distance
 //! (Deb et al. 2002, spec §5.1; Seshadri's `replace_chromosome`, §5.5).
 
-use loft_pareto::{
-    CrowdingVariant, Fronts, ObjectiveMatrix, ParetoError, ParetoSorter, SortAlgorithm,
-};
+use loft_pareto::{ObjectiveMatrix, ParetoError, ParetoOrder, ParetoSorter, SortAlgorithm};
 
 /// Reusable survival workspace: after [`select`](Self::select), the survivors
-/// (indices into the merged population) in front order, with the front rank
-/// and crowding distance each had in the merged population (what the next
-/// mating selection uses, as in Deb's and Seshadri's codes). After the first
-/// call of a given size nothing is allocated (loft-pareto's [`ParetoSorter`]
-/// keeps its buffers too).
+/// (indices into the merged population) best first, with the front rank and
+/// crowding distance each had in the merged population (what the next mating
+/// selection uses, as in Deb's and Seshadri's codes). After the first call of
+/// a given size nothing is allocated (loft-pareto's [`ParetoSorter`] keeps its
+/// buffers too).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Survival {
     sorter: ParetoSorter,
-    fronts: Fronts,
-    crowding: Vec<f64>,
+    order: ParetoOrder,
     selected: Vec<usize>,
     selected_rank: Vec<usize>,
     selected_crowding: Vec<f64>,
-    order: Vec<usize>,
 }
 
 impl Survival {
@@ -36,68 +32,41 @@ impl Survival {
         if self.sorter.algorithm() != algorithm {
             self.sorter = ParetoSorter::with_algorithm(algorithm);
         }
-        for v in [&mut self.selected, &mut self.selected_rank, &mut self.order] {
-            v.reserve(points);
-        }
+        self.selected.reserve(points);
+        self.selected_rank.reserve(points);
         self.selected_crowding.reserve(points);
-        self.crowding.reserve(points);
     }
 
     /// Selects `min(keep, n)` survivors of the `n` points of `objectives`:
-    /// whole constrained fronts while they fit; the first front that does not
-    /// fit is cut by crowding distance descending (paper version, computed on
-    /// the whole front), ties by index ascending (\[A10\]).
+    /// the first `keep` of the Pareto sorting scheme's total order (constrained
+    /// fronts ascending, paper crowding distance within the whole front
+    /// descending, index ascending, \[A10\]). That is Deb's rule (whole fronts
+    /// while they fit, the first front that does not fit cut by crowding
+    /// distance, \[LN14\]), and it also fixes the order of the survivors, so
+    /// that the next generation's rows do not depend on how a partition
+    /// algorithm happens to leave them.
     pub(crate) fn select(
         &mut self,
         objectives: ObjectiveMatrix<'_>,
         violations: &[f64],
         keep: usize,
     ) -> Result<(), ParetoError> {
+        let keep = keep.min(objectives.len());
+        self.sorter
+            .order_into(objectives, Some(violations), &mut self.order)?;
+        let (rank, crowding) = (self.order.fronts.rank(), &self.order.crowding);
         self.selected.clear();
         self.selected_rank.clear();
         self.selected_crowding.clear();
-        let keep = keep.min(objectives.len());
-        self.sorter
-            .sort_into(objectives, Some(violations), &mut self.fronts)?;
-        for (rank, front) in self.fronts.fronts().iter().enumerate() {
-            let room = keep - self.selected.len();
-            if room == 0 {
-                break;
-            }
-            // Crowding only for the fronts that (at least partly) survive.
-            self.sorter.front_crowding_into(
-                objectives,
-                front,
-                CrowdingVariant::Paper,
-                &mut self.crowding,
-            );
-            let crowding = &self.crowding;
-            if front.len() <= room {
-                self.selected.extend_from_slice(front);
-                self.selected_crowding.extend_from_slice(crowding);
-                self.selected_rank.resize(self.selected.len(), rank);
-            } else {
-                // The `room` best by (crowding descending, index ascending), a
-                // total order: a partition suffices (O(l) instead of O(l log l));
-                // the kept ones stay in the partition's (deterministic) order.
-                self.order.clear();
-                self.order.extend(0..front.len());
-                self.order.select_nth_unstable_by(room - 1, |&a, &b| {
-                    crowding[b]
-                        .total_cmp(&crowding[a])
-                        .then(front[a].cmp(&front[b]))
-                });
-                for &w in &self.order[..room] {
-                    self.selected.push(front[w]);
-                    self.selected_crowding.push(crowding[w]);
-                }
-                self.selected_rank.resize(self.selected.len(), rank);
-            }
+        for &s in &self.order.order[..keep] {
+            self.selected.push(s);
+            self.selected_rank.push(rank[s]);
+            self.selected_crowding.push(crowding[s]);
         }
         Ok(())
     }
 
-    /// Survivors (indices into the merged population), front by front.
+    /// Survivors (indices into the merged population), best first.
     pub(crate) fn selected(&self) -> &[usize] {
         &self.selected
     }
@@ -117,9 +86,9 @@ impl Survival {
 /// `min(keep, n)` survivors of `n` points (objectives row-major with
 /// `objectives` per row, total violations `>= 0`), front by front under Deb's
 /// constrained domination, the last front cut by crowding distance
-/// (descending, paper version), ties by index. Whole fronts are listed in
-/// ascending index order; the members kept from the cut front follow in an
-/// unspecified (but deterministic) order.
+/// (descending, paper version), ties by index. The survivors are listed best
+/// first in that order: front ascending, crowding distance descending, index
+/// ascending (the Pareto sorting scheme's order).
 ///
 /// # Errors
 /// [`ParetoError`] for a ragged or non-finite objective matrix or bad violations.
@@ -158,12 +127,16 @@ mod tests {
         let m = ObjectiveMatrix::new(&f, 2).unwrap();
         let mut s = Survival::new(5, SortAlgorithm::Auto);
         s.select(m, &[0.0; 6], 5).unwrap();
-        assert_eq!(s.selected(), &[0, 1, 2, 3, 4]);
+        // Front 0 = {0, 1, 2, 3}: the extremes 0 and 3 (+inf, by index), then
+        // point 2 (1.8), then point 1 (1.3); then front 1 = {4, 5} cut to 4.
+        assert_eq!(s.selected(), &[0, 3, 2, 1, 4]);
         assert_eq!(s.selected_rank(), &[0, 0, 0, 0, 1]);
         let c = s.selected_crowding();
-        assert!(c[0].is_infinite() && c[3].is_infinite() && c[4].is_infinite());
+        assert!(c[0].is_infinite() && c[1].is_infinite() && c[4].is_infinite());
+        // Interior point 2: (1.0 - 0.1)/1 + (0.9 - 0.0)/1 = 1.8.
+        assert!((c[2] - 1.8).abs() < 1e-12, "{}", c[2]);
         // Interior point 1: (0.6 - 0.0)/1 + (1.0 - 0.3)/1 = 1.3.
-        assert!((c[1] - 1.3).abs() < 1e-12, "{}", c[1]);
+        assert!((c[3] - 1.3).abs() < 1e-12, "{}", c[3]);
         // Reuse gives the same answer.
         s.select(m, &[0.0; 6], 2).unwrap();
         let mut kept = s.selected().to_vec();

@@ -3,7 +3,6 @@
 
 use std::cell::RefCell;
 
-use loft_core::Evaluation;
 use loft_pareto::SortAlgorithm;
 
 use crate::params::{Nsga2Flavor, ValidNsga2Params};
@@ -44,27 +43,18 @@ pub(crate) struct Workspace {
     pub(crate) scratch_a: Vec<usize>,
     /// Deb: the second permutation; Seshadri: the tournament candidates.
     pub(crate) scratch_b: Vec<usize>,
-    /// The evaluator's output buffer.
-    pub(crate) evaluation: Option<Evaluation>,
 }
 
 impl Workspace {
     /// Sizes every buffer for a run of `params` on a problem of `dimension`
-    /// variables, `objectives` objectives and `constraints` constraints.
+    /// variables and `objectives` objectives.
     pub(crate) fn prepare(
         &mut self,
         params: &ValidNsga2Params,
         dimension: usize,
         objectives: usize,
-        constraints: usize,
         algorithm: SortAlgorithm,
     ) {
-        let fits = self.evaluation.as_ref().is_some_and(|e| {
-            e.objectives().len() == objectives && e.constraints().len() == constraints
-        });
-        if !fits {
-            self.evaluation = Some(Evaluation::new(objectives, constraints));
-        }
         let n = params.population();
         let slots = n + params.max_offspring();
         self.current.resize(slots, n, dimension, objectives);

@@ -9,7 +9,7 @@ use loft_core::{
     OptimizeError, Optimizer, Outcome, Problem, ProblemError, RecordingObserver,
 };
 use loft_nsga2::{survivors, Nsga2, Nsga2Error, Nsga2Flavor, Nsga2Params};
-use loft_pareto::SortAlgorithm;
+use loft_pareto::{crowding_distance, CrowdingVariant, ObjectiveMatrix, SortAlgorithm};
 use proptest::prelude::*;
 
 fn deb(population: usize) -> Nsga2 {
@@ -216,19 +216,21 @@ fn value_stability_of_a_tiny_run() {
     );
 }
 
+// Re-pinned when survival began listing the survivors in the Pareto order
+// ([LN14]) and the root for η = 20 stopped using libm ([LN15]).
 const PINNED_TINY_RUN: &[u64] = &[
-    4605413971941013320,
-    4599537203569784741,
-    4605229865565148333,
-    4599552732052737242,
-    4605413971941013320,
-    4599537203569784741,
-    4605436447596967690,
-    4596512291283033820,
-    4539432188963774464,
-    4598349299985729820,
-    4605650043536693409,
-    4596512291283033820,
+    4555657696126766592,
+    4602429814828658683,
+    4555657696126766592,
+    4602429814828658683,
+    4595223786559332340,
+    4599452035611072696,
+    4571307204806128844,
+    4599634894095629969,
+    4589398077980168553,
+    4599452035611072696,
+    4568425153386633088,
+    4602006980519512221,
 ];
 
 #[test]
@@ -403,6 +405,25 @@ proptest! {
         for i in (0..n).filter(|i| !kept.contains(i)) {
             // Nothing dropped is better than something kept.
             prop_assert!(ranks[i] >= worst_kept);
+        }
+        // Listed best first ([LN14]): fronts ascending, then crowding distance
+        // (paper version, within the whole front) descending, then index.
+        let matrix = ObjectiveMatrix::new(&f, m).unwrap();
+        let mut crowding = vec![0.0; n];
+        for r in 0..=ranks.iter().copied().max().unwrap_or(0) {
+            let front: Vec<usize> = (0..n).filter(|&i| ranks[i] == r).collect();
+            let d = crowding_distance(matrix, &front, CrowdingVariant::Paper);
+            for (&i, &c) in front.iter().zip(&d) {
+                crowding[i] = c;
+            }
+        }
+        for w in kept.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            prop_assert!(ranks[a] <= ranks[b], "{:?}", kept);
+            if ranks[a] == ranks[b] {
+                let (ca, cb) = (crowding[a], crowding[b]);
+                prop_assert!(ca > cb || (ca == cb && a < b), "{:?} {:?}", kept, crowding);
+            }
         }
         let first: Vec<usize> = (0..n).filter(|&i| ranks[i] == 0).collect();
         if first.len() <= keep {
