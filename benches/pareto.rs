@@ -1,6 +1,7 @@
 //! loft-pareto benches: non-dominated sorting (every algorithm, uniform random
 //! and all-non-dominated inputs), crowding distance of large fronts, the
-//! reusable sorter at NSGA-II population sizes, and archive insertion.
+//! reusable sorter at NSGA-II population sizes, the Pareto sorting order of
+//! small two-objective populations, and archive insertion.
 //!
 //! `cargo bench --bench pareto -- --warm-up-time 1 --measurement-time 3`
 //! (a filter such as `sort/uniform/m2` restricts the run). Figures are in
@@ -224,6 +225,61 @@ fn inner_loop(c: &mut Criterion) {
     group.finish();
 }
 
+/// `n` points near the convex front `f2 = 1 - sqrt(f1)` (a converging
+/// population: most points in few fronts), each objective shifted by up to
+/// 0.05, row-major.
+fn near_convex_front(n: usize, seed: u64) -> Vec<f64> {
+    let mut rng = rng_from_seed(seed);
+    (0..n)
+        .flat_map(|_| {
+            let t: f64 = rng.random();
+            let (e1, e2): (f64, f64) = (rng.random(), rng.random());
+            [t + 0.05 * e1, 1.0 - t.sqrt() + 0.05 * e2]
+        })
+        .collect()
+}
+
+/// The optimizers' inner loop: `order_into` of small two-objective
+/// populations (the modified MPIO orders 58 down to 20 points, NSGA-II the
+/// 40 of parents and children), each case a batch of 16 populations sorted
+/// one after the other. `small` is `Auto` (the fused small path), `general`
+/// the same call through `Sweep2d` (key preparation, the O(N log N) sweep,
+/// per-front crowding sorts): the baseline measured in the same run.
+fn order_small_2d(c: &mut Criterion) {
+    let mut group = c.benchmark_group("pareto/order-small-2d");
+    let cases: [(&str, usize); 4] = [
+        ("uniform", 20),
+        ("uniform", 40),
+        ("uniform", 58),
+        ("convex", 40),
+    ];
+    for (case, n) in cases {
+        let populations: Vec<Vec<f64>> = (0..16)
+            .map(|s| match case {
+                "uniform" => uniform(n, 2, 300 + s),
+                _ => near_convex_front(n, 400 + s),
+            })
+            .collect();
+        for (name, algorithm) in [
+            ("small", SortAlgorithm::Auto),
+            ("general", SortAlgorithm::Sweep2d),
+        ] {
+            let mut sorter = ParetoSorter::with_algorithm(algorithm);
+            let mut order = ParetoOrder::default();
+            group.bench_function(BenchmarkId::new(format!("{case}/{name}"), n), |b| {
+                b.iter(|| {
+                    for data in &populations {
+                        let view = ObjectiveMatrix::new(data, 2).expect("finite");
+                        sorter.order_into(view, None, &mut order).expect("valid");
+                        black_box(order.order[0]);
+                    }
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
 /// Archive insertion: 780 candidates (the modified MPIO's budget) of two and
 /// three objectives, unbounded and bounded to 100.
 fn archive(c: &mut Criterion) {
@@ -262,6 +318,6 @@ criterion_group! {
     config = Criterion::default()
         .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(3));
-    targets = sorting, small, crowding, inner_loop, archive
+    targets = sorting, small, crowding, inner_loop, order_small_2d, archive
 }
 criterion_main!(benches);

@@ -75,6 +75,7 @@ mod fronts;
 mod keys;
 mod matrix;
 mod order;
+mod small_order;
 mod sort;
 mod sorter;
 

@@ -3,11 +3,12 @@
 use crate::crowding::{CrowdingVariant, CrowdingWorkspace};
 use crate::error::ParetoError;
 use crate::fronts::Fronts;
-use crate::keys::{insertion_sort, key, lexicographic_order, sort_pairs, value, SortBuffers};
+use crate::keys::{insertion_sort, key, lexicographic_order, sort_pairs, SortBuffers};
 use crate::matrix::{check_violations, ObjectiveMatrix};
 use crate::order::ParetoOrder;
+use crate::small_order::SmallOrder;
 use crate::sort::ndt::NdtWorkspace;
-use crate::sort::small2d::{self, BucketScratch, Point2d};
+use crate::sort::small2d::{Small2d, SMALL_2D_MAX};
 use crate::sort::sweep3d::Staircase;
 use crate::sort::{deb, ens, ndt, sweep2d, sweep3d, SortAlgorithm};
 
@@ -66,9 +67,10 @@ pub struct ParetoSorter {
     row_rank: Vec<usize>,
     buffers: SortBuffers,
     sweep2d_last: Vec<u64>,
-    /// The points of [`SortAlgorithm::SmallSweep2d`].
-    points2d: Vec<Point2d>,
-    bucket_scratch: BucketScratch,
+    /// [`SortAlgorithm::SmallSweep2d`]'s points and results.
+    small: Small2d,
+    /// The fused ordering of small two-objective inputs.
+    small_order: SmallOrder,
     staircases: Vec<Staircase>,
     ens_fronts: Vec<Vec<u64>>,
     ndt: NdtWorkspace,
@@ -77,19 +79,8 @@ pub struct ParetoSorter {
     crowding: CrowdingWorkspace,
     /// `(descending crowding key, point)` pairs of one front, for `order_into`.
     order_pairs: Vec<(u64, usize)>,
-    /// Whether the last `sort_into` ran the small two-objective sweep with
-    /// every point feasible: `points2d` then holds all points sorted by
-    /// `(key, key, point)`, which `order_into` reuses for crowding.
-    small_2d_complete: bool,
-    /// Fused two-objective crowding ([`Self::crowding_small_2d`]): the points
-    /// grouped by front, each front in `(key, key, point)` order.
-    by_front: Vec<Point2d>,
-    /// Start of each front in `by_front` (one more entry than fronts).
-    front_start: Vec<usize>,
-    /// One front's distances, in its `(key, key, point)` order.
-    front_acc: Vec<f64>,
-    /// One front's positions in ascending order of the second objective.
-    second_order: Vec<usize>,
+    /// One infeasible front's distances, for the fused ordering.
+    front_distance: Vec<f64>,
 }
 
 impl ParetoSorter {
@@ -128,7 +119,6 @@ impl ParetoSorter {
     ) -> Result<(), ParetoError> {
         let n = objectives.len();
         let m = objectives.objectives();
-        self.small_2d_complete = false;
         self.algorithm.check(m)?;
         if let Some(cv) = violations {
             check_violations(cv, n)?;
@@ -140,8 +130,10 @@ impl ParetoSorter {
             return Ok(());
         }
         // `resolve` over all `n` points: `Auto` picks the small sweep for up
-        // to `small2d::SMALL_2D_MAX` points of at most two objectives.
-        if algorithm == SortAlgorithm::SmallSweep2d {
+        // to `SMALL_2D_MAX` points of at most two objectives. Asked for more
+        // points, the small sweep is the general path's `Sweep2d` (the
+        // same fronts, without the small sweep's O(N²) worst case).
+        if algorithm == SortAlgorithm::SmallSweep2d && n <= SMALL_2D_MAX {
             self.sort_small_2d(objectives, violations, out);
             return Ok(());
         }
@@ -188,139 +180,38 @@ impl ParetoSorter {
     }
 
     /// [`SortAlgorithm::SmallSweep2d`] (`m <= 2`; violations checked by the
-    /// caller): the `(key, key, point)` triples of the feasible points go
-    /// straight to the small sweep, which writes the fronts into `out`.
+    /// caller): the feasible points go straight to the small sweep, which
+    /// writes the fronts into `out`. Returns the number of feasible fronts.
     fn sort_small_2d(
         &mut self,
         objectives: ObjectiveMatrix<'_>,
         violations: Option<&[f64]>,
         out: &mut Fronts,
-    ) {
-        let n = objectives.len();
-        let m = objectives.objectives();
-        let data = objectives.as_slice();
-        let keys_of = |i: usize| -> Point2d {
-            if m == 2 {
-                (key(data[2 * i]), key(data[2 * i + 1]), i)
-            } else {
-                (key(data[i]), 0, i)
-            }
-        };
-        self.points2d.clear();
+    ) -> usize {
         self.infeasible.clear();
-        match violations {
-            None => self.points2d.extend((0..n).map(keys_of)),
-            Some(cv) => {
-                for (i, &v) in cv.iter().enumerate() {
-                    if v == 0.0 {
-                        self.points2d.push(keys_of(i));
-                    } else {
-                        self.infeasible.push((key(v), i));
-                    }
+        let feasible_fronts = self
+            .small
+            .rank(objectives, violations, &mut self.infeasible);
+        let b = self.small.buffers();
+        let mut count = feasible_fronts;
+        if !self.infeasible.is_empty() {
+            // One front per distinct violation, ascending (as `rank_infeasible`).
+            sort_pairs(&mut self.infeasible, &mut self.buffers.radix);
+            let mut previous = None;
+            for &(v, i) in &self.infeasible {
+                if previous != Some(v) {
+                    previous = Some(v);
+                    b.members[count] = 0;
+                    b.sizes[count] = 0;
+                    count += 1;
                 }
+                b.members[count - 1] |= 1 << i;
+                b.sizes[count - 1] += 1;
             }
         }
-        let rank = out.rank_buffer();
-        rank.clear();
-        rank.resize(n, 0);
-        let feasible_fronts = small2d::rank_points(
-            &mut self.points2d,
-            &mut self.bucket_scratch,
-            &mut self.sweep2d_last,
-            rank,
-        );
-        self.small_2d_complete = m == 2 && self.infeasible.is_empty();
-        let count = self.rank_infeasible(feasible_fronts, rank);
-        out.rebuild_fronts(count);
+        out.set_from_members(objectives.len(), &b.members[..count], &b.sizes[..count]);
         debug_assert!(out.fronts().iter().all(|f| !f.is_empty()));
-    }
-
-    /// Paper crowding distances of every point into `out.crowding` when the
-    /// last sort was the small two-objective sweep over all points
-    /// (`self.small_2d_complete`), reusing its sorted points instead of
-    /// sorting every front twice.
-    ///
-    /// Within a front, points with equal first keys are duplicates (equal
-    /// second keys too: otherwise one would dominate the other), and across
-    /// groups of duplicates the second key strictly decreases as the first
-    /// increases. So a front in `(key, key, point)` order is its order by
-    /// (first objective, point), and the order by (second objective, point)
-    /// is its groups reversed, each group ascending by point: exactly the
-    /// orders [`CrowdingWorkspace`] sorts for, with the same tie-breaks. The
-    /// distances are accumulated as there (objective 1, then objective 2;
-    /// extremes `+inf`), so they are bit-identical.
-    fn crowding_small_2d(&mut self, out: &mut ParetoOrder) {
-        let n = self.points2d.len();
-        let fronts = &out.fronts;
-        let crowding = &mut out.crowding;
-        let rank = fronts.rank();
-        crowding.clear();
-        crowding.resize(n, 0.0);
-        // Counting sort of the sorted points by front (stable).
-        self.front_start.clear();
-        self.front_start.resize(fronts.len() + 1, 0);
-        for front in fronts.fronts().iter().enumerate() {
-            self.front_start[front.0 + 1] = front.1.len();
-        }
-        for k in 1..self.front_start.len() {
-            self.front_start[k] += self.front_start[k - 1];
-        }
-        self.by_front.clear();
-        self.by_front.resize(n, (0, 0, 0));
-        self.second_order.clear();
-        self.second_order
-            .extend_from_slice(&self.front_start[..fronts.len()]);
-        for &p in &self.points2d {
-            let slot = &mut self.second_order[rank[p.2]];
-            self.by_front[*slot] = p;
-            *slot += 1;
-        }
-        for k in 0..fronts.len() {
-            let s = &self.by_front[self.front_start[k]..self.front_start[k + 1]];
-            let l = s.len();
-            if l <= 2 {
-                for p in s {
-                    crowding[p.2] = f64::INFINITY;
-                }
-                continue;
-            }
-            let acc = &mut self.front_acc;
-            acc.clear();
-            acc.resize(l, 0.0);
-            // Objective 1: `s` order.
-            acc[0] = f64::INFINITY;
-            acc[l - 1] = f64::INFINITY;
-            let range = value(s[l - 1].0) - value(s[0].0);
-            if range > 0.0 {
-                for (a, w) in acc[1..l - 1].iter_mut().zip(s.windows(3)) {
-                    *a += (value(w[2].0) - value(w[0].0)) / range;
-                }
-            }
-            // Objective 2: groups of duplicates reversed, each ascending.
-            let order = &mut self.second_order;
-            order.clear();
-            let mut end = l;
-            while end > 0 {
-                let (k1, k2) = (s[end - 1].0, s[end - 1].1);
-                let mut start = end - 1;
-                while start > 0 && s[start - 1].0 == k1 && s[start - 1].1 == k2 {
-                    start -= 1;
-                }
-                order.extend(start..end);
-                end = start;
-            }
-            acc[order[0]] = f64::INFINITY;
-            acc[order[l - 1]] = f64::INFINITY;
-            let range = value(s[order[l - 1]].1) - value(s[order[0]].1);
-            if range > 0.0 {
-                for w in order.windows(3) {
-                    acc[w[1]] += (value(s[w[2]].1) - value(s[w[0]].1)) / range;
-                }
-            }
-            for (p, &d) in s.iter().zip(acc.iter()) {
-                crowding[p.2] = d;
-            }
-        }
+        feasible_fronts
     }
 
     /// Gives the infeasible points of `self.infeasible` their fronts after
@@ -389,7 +280,11 @@ impl ParetoSorter {
     /// fronts (constrained if `violations` is given), paper crowding distance
     /// within each front, the total order (front ascending, crowding
     /// descending, index ascending) and the 1-based rank of every point.
-    /// As [`pareto_order`](crate::pareto_order).
+    /// As [`pareto_order`](crate::pareto_order). For two objectives and at
+    /// most 64 points (the optimizers' populations, with
+    /// [`SortAlgorithm::Auto`] or [`SortAlgorithm::SmallSweep2d`]) one fused
+    /// pass computes all of it from the small sweep's sorted points, with
+    /// the same results bit for bit.
     ///
     /// # Errors
     /// As [`Self::sort_into`].
@@ -399,17 +294,24 @@ impl ParetoSorter {
         violations: Option<&[f64]>,
         out: &mut ParetoOrder,
     ) -> Result<(), ParetoError> {
-        self.sort_into(objectives, violations, &mut out.fronts)?;
-        if self.small_2d_complete {
-            self.crowding_small_2d(out);
-        } else {
-            self.crowding.all_into(
-                objectives,
-                &out.fronts,
-                CrowdingVariant::Paper,
-                &mut out.crowding,
-            );
+        let (n, m) = (objectives.len(), objectives.objectives());
+        if m == 2
+            && n <= SMALL_2D_MAX
+            && self.algorithm.resolve(m, n) == SortAlgorithm::SmallSweep2d
+        {
+            if let Some(cv) = violations {
+                check_violations(cv, n)?;
+            }
+            self.order_small_2d(objectives, violations, out);
+            return Ok(());
         }
+        self.sort_into(objectives, violations, &mut out.fronts)?;
+        self.crowding.all_into(
+            objectives,
+            &out.fronts,
+            CrowdingVariant::Paper,
+            &mut out.crowding,
+        );
         self.order_fronts(out);
         out.rank.clear();
         out.rank.resize(out.order.len(), 0);
@@ -417,6 +319,42 @@ impl ParetoSorter {
             out.rank[i] = position + 1;
         }
         Ok(())
+    }
+
+    /// [`Self::order_into`] for two objectives with the small sweep
+    /// (violations checked): the fronts of [`Self::sort_small_2d`], then the
+    /// crowding and order of the feasible fronts straight from the sweep's
+    /// sorted points ([`SmallOrder`]), and of the infeasible fronts through
+    /// the general crowding.
+    fn order_small_2d(
+        &mut self,
+        objectives: ObjectiveMatrix<'_>,
+        violations: Option<&[f64]>,
+        out: &mut ParetoOrder,
+    ) {
+        let n = objectives.len();
+        let feasible_fronts = self.sort_small_2d(objectives, violations, &mut out.fronts);
+        // Every entry of `crowding` is written below.
+        out.crowding.resize(n, 0.0);
+        self.small_order.start();
+        self.small_order
+            .order_feasible(self.small.buffers(), &mut out.crowding);
+        // Infeasible fronts: the general crowding (their points are not
+        // sorted by objectives).
+        for front in &out.fronts.fronts()[feasible_fronts..] {
+            let distance = &mut self.front_distance;
+            distance.clear();
+            distance.resize(front.len(), 0.0);
+            self.crowding
+                .front_into(objectives, front, CrowdingVariant::Paper, distance);
+            for (&i, &d) in front.iter().zip(distance.iter()) {
+                out.crowding[i] = d;
+            }
+            self.small_order
+                .order_front(front.iter().copied().zip(distance.iter().copied()));
+        }
+        self.small_order.finish(&mut out.order, &mut out.rank);
+        debug_assert_eq!(out.order.len(), n);
     }
 
     /// The order of [`Self::order_into`] from its fronts and crowding.
@@ -457,8 +395,8 @@ impl ParetoSorter {
         }
         lexicographic_order(&self.keys, m, &mut self.order, &mut self.buffers);
         match algorithm {
-            // SmallSweep2d only reaches here through `Auto` with more than
-            // `SMALL_2D_MAX` points of which few are feasible.
+            // SmallSweep2d only reaches here for more than `SMALL_2D_MAX`
+            // points (asked for, or through `Auto` with few feasible ones).
             SortAlgorithm::Sweep2d | SortAlgorithm::SmallSweep2d => {
                 return sweep2d::rank_in_order(
                     &self.keys,

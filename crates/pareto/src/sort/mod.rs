@@ -1,5 +1,6 @@
 //! Non-dominated sorting: one entry point, several algorithms, one answer.
 
+pub(crate) mod bucket;
 pub(crate) mod deb;
 pub(crate) mod ens;
 pub(crate) mod ndt;
@@ -65,11 +66,15 @@ pub enum SortAlgorithm {
     /// constant second one.
     Sweep2d,
     /// The two-objective sweep of [`Sweep2d`](Self::Sweep2d) for small
-    /// inputs (an optimizer's population): the points are sorted by
-    /// insertion sort on their keys instead of the general key sort, and
-    /// ranked in one pass. O(N²) worst case in the sort, the fastest choice
-    /// up to a few dozen points. One objective is handled as two with a
-    /// constant second one.
+    /// inputs (an optimizer's population, up to 64 points): the `f64`
+    /// points are sorted by a bucket pass on the first objective and
+    /// insertion sort instead of the general key sort, and ranked in one
+    /// pass into fixed-size buffers; [`ParetoSorter::order_into`] computes
+    /// the crowding distances and the order straight from that pass. O(N²)
+    /// worst case in the sort, the fastest choice up to a few dozen points;
+    /// asked for more than 64 points it runs [`Sweep2d`](Self::Sweep2d)'s
+    /// path (same fronts). One objective is handled as two with a constant
+    /// second one.
     SmallSweep2d,
     /// Three-objective sweep: in `f1` order, each front keeps the 2-D
     /// staircase of its members' `(f2, f3)` (a sorted vector), and a binary
