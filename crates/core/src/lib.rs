@@ -51,6 +51,7 @@ mod observer;
 mod optimizer;
 mod outcome;
 mod problem;
+mod rows;
 pub mod seeding;
 
 pub use bounds::Bounds;
@@ -62,4 +63,5 @@ pub use observer::{IterationView, NoopObserver, Observer, RecordingObserver, Sna
 pub use optimizer::Optimizer;
 pub use outcome::{Outcome, Population};
 pub use problem::{total_violation, Evaluation, Problem};
+pub use rows::copy_row;
 pub use seeding::{derive_seed, rng_from_seed, stream, LoftRng};

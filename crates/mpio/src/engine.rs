@@ -46,8 +46,8 @@
 use std::cell::RefCell;
 
 use loft_core::{
-    rng_from_seed, Bounds, Budget, EvaluationError, Evaluator, IterationView, LoftRng, Observer,
-    OptimizeError, Outcome, Population, Problem,
+    copy_row, rng_from_seed, Bounds, Budget, EvaluationError, Evaluator, IterationView, LoftRng,
+    Observer, OptimizeError, Outcome, Population, Problem,
 };
 use loft_pareto::Archive;
 use rand::Rng;
@@ -577,7 +577,7 @@ fn fly_round<H: Hierarchy + ?Sized>(
             .0;
         }
         if keeps_old_state(old_objectives, *old_violation, candidate, violation) {
-            next.copy_from_slice(previous);
+            copy_row(next, previous);
         } else {
             copy_short_row(old_objectives, candidate);
             *old_violation = violation;

@@ -2,7 +2,7 @@
 //! [`loft_core::Optimizer`].
 
 use loft_core::{
-    rng_from_seed, Bounds, Budget, EvaluationError, Evaluator, IterationView, Observer,
+    copy_row, rng_from_seed, Bounds, Budget, EvaluationError, Evaluator, IterationView, Observer,
     OptimizeError, Outcome, Population, Problem, ProblemError,
 };
 use loft_pareto::{ObjectiveMatrix, ParetoError, SortAlgorithm};
@@ -14,7 +14,6 @@ use crate::operators::{
     sbx_unbounded, DistributionIndex,
 };
 use crate::params::{Nsga2Flavor, Nsga2Params, ValidNsga2Params};
-use crate::rows::copy_row;
 use crate::selection::{
     deb_tournament, for_each_deb_pair, seshadri_tournament_selection, two_permutations,
     RankedPopulation,

@@ -51,7 +51,6 @@ mod errors;
 mod operators;
 mod params;
 mod root;
-mod rows;
 mod selection;
 mod survival;
 mod workspace;

@@ -11,11 +11,10 @@
 //! for `u ~ U[0, 1)`, so `p = 0` never and `p = 1` always fires; the fixed
 //! per-variable and child-swap coin flips keep Deb's `u <= 0.5`.
 
-use loft_core::Bounds;
+use loft_core::{copy_row, Bounds};
 use rand::Rng;
 
 use crate::root::root21;
-use crate::rows::copy_row;
 
 /// Deb's `EPS`: parent values closer than this are not crossed (spec §5.4).
 pub const SBX_EPSILON: f64 = 1e-14;

@@ -206,15 +206,19 @@ impl Archive {
             Dominance::Incomparable => None,
         };
         let mut verdict = None;
-        // The same scan for every M; with two objectives on fixed-size rows
-        // (no per-member slicing, the comparison unrolled).
-        if let ([f0, f1], 2) = (f, self.objectives) {
-            let candidate = [*f0, *f1];
-            for (i, row) in self.objective_values.chunks_exact(2).enumerate() {
-                verdict = decide(i, compare(&[row[0], row[1]], &candidate));
-                if verdict.is_some() {
-                    break;
-                }
+        if let ([c0, c1], 2) = (f, self.objectives) {
+            // Two objectives: find the first member comparable with the
+            // candidate (one weakly dominates the other: exactly the members
+            // `compare` does not call incomparable) with non-short-circuit
+            // comparisons, so the scan has no data-dependent branch but its
+            // exit; then classify that member.
+            let (c0, c1) = (*c0, *c1);
+            let comparable = |row: &[f64]| {
+                let (m0, m1) = (row[0], row[1]);
+                ((m0 <= c0) & (m1 <= c1)) | ((c0 <= m0) & (c1 <= m1))
+            };
+            if let Some(i) = self.objective_values.chunks_exact(2).position(comparable) {
+                verdict = decide(i, compare(self.objectives(i), &[c0, c1]));
             }
         } else {
             for i in 0..self.len() {
@@ -344,19 +348,39 @@ impl Archive {
         Insertion::Added
     }
 
-    /// Removes, keeping the order, every member from `first` on that `f` dominates.
+    /// Removes, keeping the order, every member from `first` on that `f`
+    /// dominates (member `first` is one). The members kept move down in runs,
+    /// one `copy_within` per run of consecutive kept members instead of one
+    /// per member (a candidate usually evicts one or two of tens).
     fn evict_dominated_from(&mut self, first: usize, f: &[f64]) {
         let (d, m) = (self.dimension, self.objectives);
+        let len = self.len();
+        let evicted = |archive: &Self, i: usize| match (f, m) {
+            ([c0, c1], 2) => {
+                let (m0, m1) = (
+                    archive.objective_values[2 * i],
+                    archive.objective_values[2 * i + 1],
+                );
+                (*c0 <= m0) & (*c1 <= m1) & ((*c0 < m0) | (*c1 < m1))
+            }
+            _ => compare(archive.objectives(i), f) == Dominance::Dominated,
+        };
         let mut kept = first;
-        for i in first + 1..self.len() {
-            if compare(self.objectives(i), f) == Dominance::Dominated {
+        let mut i = first + 1;
+        while i < len {
+            if evicted(self, i) {
+                i += 1;
                 continue;
             }
-            self.decisions.copy_within(i * d..(i + 1) * d, kept * d);
+            let start = i;
+            while i < len && !evicted(self, i) {
+                i += 1;
+            }
+            self.decisions.copy_within(start * d..i * d, kept * d);
             self.objective_values
-                .copy_within(i * m..(i + 1) * m, kept * m);
-            self.violations[kept] = self.violations[i];
-            kept += 1;
+                .copy_within(start * m..i * m, kept * m);
+            self.violations.copy_within(start..i, kept);
+            kept += i - start;
         }
         self.decisions.truncate(kept * d);
         self.objective_values.truncate(kept * m);

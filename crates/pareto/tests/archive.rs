@@ -79,6 +79,24 @@ proptest! {
     }
 
     #[test]
+    fn evictions_keep_whole_rows_in_insertion_order((points, cv) in constrained_points(1..=3, 50)) {
+        // Three-value decision rows: the run-wise compaction moves decisions,
+        // objectives and violations together.
+        let row = |i: usize| [i as f64, i as f64 + 0.5, -(i as f64)];
+        let mut archive = Archive::new(3, points.m);
+        for i in 0..points.n() {
+            archive.insert(&row(i), points.row(i), cv[i]);
+        }
+        let expected = expected_members(&points, &cv);
+        prop_assert_eq!(archive.len(), expected.len());
+        for (k, &i) in expected.iter().enumerate() {
+            prop_assert_eq!(archive.decision(k), &row(i)[..]);
+            prop_assert_eq!(archive.objectives(k), points.row(i));
+            prop_assert_eq!(archive.violation(k), cv[i]);
+        }
+    }
+
+    #[test]
     fn insertion_outcomes_are_reported_correctly((points, cv) in constrained_points(1..=4, 40)) {
         let mut archive = Archive::new(1, points.m);
         for i in 0..points.n() {

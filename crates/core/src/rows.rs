@@ -1,16 +1,22 @@
 //! Copying short rows (a decision vector, an objective vector) without a
-//! `memcpy` call.
+//! `memcpy` call, for the optimizers' inner loops.
 
-/// `destination.copy_from_slice(source)` for rows of up to eight values as
-/// fixed-size moves: a slice copy of run-time length calls `memcpy`, whose
-/// ~30-instruction overhead exceeds the copy itself at these lengths, and a
-/// paper-size NSGA-II call copies ~5,000 such rows. Longer rows use
-/// `copy_from_slice`.
+/// `destination.copy_from_slice(source)`, with rows of up to eight values
+/// copied as fixed-size moves: a slice copy of run-time length calls
+/// `memcpy`, whose overhead (and its mispredicted size dispatch) exceeds the
+/// copy itself at these lengths, and a paper-size optimizer call copies
+/// thousands of 5-variable rows. Longer rows use `copy_from_slice`.
+///
+/// ```
+/// let mut child = [0.0; 5];
+/// loft_core::copy_row(&mut child, &[0.1, 0.2, 0.3, 0.4, 0.5]);
+/// assert_eq!(child, [0.1, 0.2, 0.3, 0.4, 0.5]);
+/// ```
 ///
 /// # Panics
 /// If the lengths differ, as `copy_from_slice` does.
 #[inline]
-pub(crate) fn copy_row(destination: &mut [f64], source: &[f64]) {
+pub fn copy_row(destination: &mut [f64], source: &[f64]) {
     macro_rules! fixed_lengths {
         ($($n:literal)*) => {
             match source.len() {
