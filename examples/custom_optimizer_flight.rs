@@ -64,15 +64,11 @@ impl Optimizer for GaussianLocalSearch {
             archive.objective_matrix().to_vec(),
             archive.violations().to_vec(),
         );
-        observer.observe(&IterationView {
-            iteration: 1,
-            evaluations: evaluator.counts(),
-            dimension: d,
-            objectives: m,
-            decisions: population.decision_matrix(),
-            objective_values: population.objective_matrix(),
-            violations: population.violations(),
-        });
+        observer.observe(&IterationView::of_population(
+            1,
+            evaluator.counts(),
+            &population,
+        ));
         Ok(Outcome {
             // The archive is mutually non-dominated: it is its own first front.
             first_front: (0..population.len()).collect(),

@@ -1,6 +1,7 @@
 //! Observing a run iteration by iteration.
 
 use crate::evaluator::EvaluationCounts;
+use crate::outcome::Population;
 
 /// A read-only view of an optimizer's population after one iteration.
 #[derive(Debug, Clone, Copy)]
@@ -21,7 +22,36 @@ pub struct IterationView<'a> {
     pub violations: &'a [f64],
 }
 
-impl IterationView<'_> {
+impl<'a> IterationView<'a> {
+    /// The view of a whole [`Population`] after iteration `iteration`, with
+    /// the evaluations used so far (what an optimizer that keeps its
+    /// candidates in a `Population` reports to its observer).
+    ///
+    /// ```
+    /// use loft_core::{EvaluationCounts, IterationView, Population};
+    /// let mut population = Population::with_capacity(2, 1, 2);
+    /// population.push(&[0.1, 0.2], &[3.0], 0.0);
+    /// let counts = EvaluationCounts { base: 1, recreations: 0 };
+    /// let view = IterationView::of_population(1, counts, &population);
+    /// assert_eq!((view.len(), view.dimension, view.objectives), (1, 2, 1));
+    /// assert_eq!(view.objectives_of(0), &[3.0]);
+    /// ```
+    pub fn of_population(
+        iteration: u64,
+        evaluations: EvaluationCounts,
+        population: &'a Population,
+    ) -> Self {
+        Self {
+            iteration,
+            evaluations,
+            dimension: population.dimension(),
+            objectives: population.objective_count(),
+            decisions: population.decision_matrix(),
+            objective_values: population.objective_matrix(),
+            violations: population.violations(),
+        }
+    }
+
     /// Number of candidates in view.
     pub fn len(&self) -> usize {
         self.violations.len()

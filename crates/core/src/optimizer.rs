@@ -37,12 +37,7 @@ use crate::problem::Problem;
 ///             let cv = evaluator.evaluate_to(&x, &mut f)?;
 ///             population.push(&x, &f, cv);
 ///         }
-///         observer.observe(&IterationView {
-///             iteration: 1, evaluations: evaluator.counts(), dimension: d, objectives: m,
-///             decisions: population.decision_matrix(),
-///             objective_values: population.objective_matrix(),
-///             violations: population.violations(),
-///         });
+///         observer.observe(&IterationView::of_population(1, evaluator.counts(), &population));
 ///         Ok(Outcome { first_front: (0..population.len()).collect(), population,
 ///                      evaluations: evaluator.counts(), iterations: 1 })
 ///     }

@@ -170,15 +170,11 @@ fn observe(
     population: &Population,
     iteration: u64,
 ) {
-    observer.observe(&IterationView {
+    observer.observe(&IterationView::of_population(
         iteration,
-        evaluations: evaluator.counts(),
-        dimension: population.dimension(),
-        objectives: population.objective_count(),
-        decisions: population.decision_matrix(),
-        objective_values: population.objective_matrix(),
-        violations: population.violations(),
-    });
+        evaluator.counts(),
+        population,
+    ));
 }
 
 /// The first front under Deb's constrained domination (feasible beats infeasible,
