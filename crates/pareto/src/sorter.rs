@@ -173,7 +173,12 @@ impl ParetoSorter {
             self.row_rank = row_rank;
             fronts
         };
-        let count = self.rank_infeasible(feasible_fronts, rank);
+        let count = rank_infeasible(
+            &mut self.infeasible,
+            &mut self.buffers,
+            feasible_fronts,
+            |k, i| rank[i] = k,
+        );
         out.rebuild_fronts(count);
         debug_assert!(out.fronts().iter().all(|f| !f.is_empty()));
         Ok(())
@@ -195,43 +200,23 @@ impl ParetoSorter {
         let b = self.small.buffers();
         let mut count = feasible_fronts;
         if !self.infeasible.is_empty() {
-            // One front per distinct violation, ascending (as `rank_infeasible`).
-            sort_pairs(&mut self.infeasible, &mut self.buffers.radix);
-            let mut previous = None;
-            for &(v, i) in &self.infeasible {
-                if previous != Some(v) {
-                    previous = Some(v);
-                    b.members[count] = 0;
-                    b.sizes[count] = 0;
-                    count += 1;
-                }
-                b.members[count - 1] |= 1 << i;
-                b.sizes[count - 1] += 1;
-            }
+            // At most one infeasible front per infeasible point.
+            let spare = feasible_fronts..feasible_fronts + self.infeasible.len();
+            b.members[spare.clone()].fill(0);
+            b.sizes[spare].fill(0);
+            count = rank_infeasible(
+                &mut self.infeasible,
+                &mut self.buffers,
+                feasible_fronts,
+                |k, i| {
+                    b.members[k] |= 1 << i;
+                    b.sizes[k] += 1;
+                },
+            );
         }
         out.set_from_members(objectives.len(), &b.members[..count], &b.sizes[..count]);
         debug_assert!(out.fronts().iter().all(|f| !f.is_empty()));
         feasible_fronts
-    }
-
-    /// Gives the infeasible points of `self.infeasible` their fronts after
-    /// the `feasible_fronts` feasible ones (one front per distinct violation,
-    /// ascending) in `rank`; returns the total number of fronts.
-    fn rank_infeasible(&mut self, feasible_fronts: usize, rank: &mut [usize]) -> usize {
-        let mut count = feasible_fronts;
-        if !self.infeasible.is_empty() {
-            sort_pairs(&mut self.infeasible, &mut self.buffers.radix);
-            let mut previous = self.infeasible[0].0;
-            count += 1;
-            for &(v, i) in &self.infeasible {
-                if v != previous {
-                    previous = v;
-                    count += 1;
-                }
-                rank[i] = count - 1;
-            }
-        }
-        count
     }
 
     /// [`Self::sort_into`] returning a new [`Fronts`].
@@ -462,4 +447,30 @@ impl ParetoSorter {
 #[inline]
 pub(crate) fn rows_equal(a: &[u64], b: &[u64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x == y)
+}
+
+/// Gives the infeasible `(violation key, point)` pairs of `infeasible`
+/// their fronts after the `feasible_fronts` feasible ones (one front per
+/// distinct violation, ascending): sorts them and calls `assign(front,
+/// point)` for each. Returns the total number of fronts.
+fn rank_infeasible(
+    infeasible: &mut Vec<(u64, usize)>,
+    buffers: &mut SortBuffers,
+    feasible_fronts: usize,
+    mut assign: impl FnMut(usize, usize),
+) -> usize {
+    let mut count = feasible_fronts;
+    if !infeasible.is_empty() {
+        sort_pairs(infeasible, &mut buffers.radix);
+        let mut previous = infeasible[0].0;
+        count += 1;
+        for &(v, i) in infeasible.iter() {
+            if v != previous {
+                previous = v;
+                count += 1;
+            }
+            assign(count - 1, i);
+        }
+    }
+    count
 }
