@@ -18,7 +18,7 @@
 //! order them exactly as the keys do, `-0.0 == 0.0` included, and the
 //! conversions to and from keys were a large part of the cost at this size.
 
-use super::bucket::{insertion_sort, Buckets, MASK};
+use super::bucket::{insertion_sort, range_of, Buckets, MASK};
 use crate::matrix::ObjectiveMatrix;
 
 /// Up to this many points (feasible points, for constrained sorting)
@@ -211,12 +211,7 @@ impl Buffers {
             Point2d { f1, f2, index: i }
         };
         let f1 = |j: usize| objectives(index(j)).0;
-        let mut range = (f64::INFINITY, f64::NEG_INFINITY);
-        for j in 0..len {
-            let v = f1(j);
-            range.0 = if v < range.0 { v } else { range.0 };
-            range.1 = if v > range.1 { v } else { range.1 };
-        }
+        let range = range_of((0..len).map(f1));
         if self.buckets.assign(len, range, f1) {
             for j in 0..len {
                 self.sorted[self.buckets.slot(j)] = point(j);
