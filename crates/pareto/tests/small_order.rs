@@ -232,8 +232,8 @@ proptest! {
 }
 
 /// Every number of fronts from 1 to 64 (a front per layer, shuffled), so
-/// every front-search branch of the sweep (linear, 16-entry binary, general)
-/// and every boundary between them is taken.
+/// both front searches of the sweep (the linear scan up to 16 fronts, the
+/// binary search above) and the boundary between them are taken.
 #[test]
 fn every_number_of_fronts_up_to_64() {
     use rand::seq::SliceRandom;
@@ -295,5 +295,14 @@ fn hand_computed_small_order() {
     // Front 0 crowding: [inf, 1.1, 0.75, 0.9, inf]; front 1: inf.
     assert_eq!(out.order, vec![0, 4, 1, 3, 2, 5]);
     assert_eq!(out.rank, vec![1, 3, 5, 4, 2, 6]);
-    assert!((out.crowding[1] - 1.1).abs() < 1e-12 && (out.crowding[2] - 0.75).abs() < 1e-12);
+    let expected = [f64::INFINITY, 1.1, 0.75, 0.9, f64::INFINITY, f64::INFINITY];
+    assert_eq!(out.crowding.len(), expected.len());
+    for (i, (&got, &want)) in out.crowding.iter().zip(&expected).enumerate() {
+        let close = if want.is_infinite() {
+            got == want
+        } else {
+            (got - want).abs() < 1e-12
+        };
+        assert!(close, "crowding[{i}] = {got}, expected {want}");
+    }
 }
