@@ -282,8 +282,8 @@ impl<'a> Run<'a> {
             .select(matrix, &self.workspace.current.violations[..count], n)
             .map_err(|e| internal_error(problem, e))?;
         let ws = &mut *self.workspace;
-        let (from, to) = (&ws.current, &mut ws.next);
-        for (i, &s) in ws.survival.selected().iter().enumerate() {
+        let (from, to, survival) = (&ws.current, &mut ws.next, &ws.survival);
+        for (i, &s) in survival.selected().iter().enumerate() {
             copy_row(
                 &mut to.decisions[i * d..(i + 1) * d],
                 &from.decisions[s * d..(s + 1) * d],
@@ -293,9 +293,9 @@ impl<'a> Run<'a> {
                 &from.objective_values[s * m..(s + 1) * m],
             );
             to.violations[i] = from.violations[s];
+            to.rank[i] = survival.rank(s);
+            to.crowding[i] = survival.crowding(s);
         }
-        to.rank.copy_from_slice(ws.survival.selected_rank());
-        to.crowding.copy_from_slice(ws.survival.selected_crowding());
         std::mem::swap(&mut ws.current, &mut ws.next);
         Ok(())
     }

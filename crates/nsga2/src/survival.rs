@@ -12,29 +12,26 @@ use loft_pareto::{ObjectiveMatrix, ParetoError, ParetoOrder, ParetoSorter, SortA
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Survival {
     sorter: ParetoSorter,
+    /// The merged population's order, ranks and crowding distances: the
+    /// survivors are its first `kept` entries.
     order: ParetoOrder,
-    selected: Vec<usize>,
-    selected_rank: Vec<usize>,
-    selected_crowding: Vec<f64>,
+    kept: usize,
 }
 
 impl Survival {
-    /// A workspace for selecting among up to `points` individuals, sorting with `algorithm`.
-    pub(crate) fn new(points: usize, algorithm: SortAlgorithm) -> Self {
+    /// A workspace sorting with `algorithm`.
+    pub(crate) fn new(algorithm: SortAlgorithm) -> Self {
         let mut survival = Self::default();
-        survival.prepare(points, algorithm);
+        survival.prepare(algorithm);
         survival
     }
 
-    /// Reserves room for selecting among up to `points` individuals, and
-    /// switches the sorter to `algorithm` if it uses another one.
-    pub(crate) fn prepare(&mut self, points: usize, algorithm: SortAlgorithm) {
+    /// Switches the sorter to `algorithm` if it uses another one (the sorter
+    /// and the order size their buffers on first use and keep them).
+    pub(crate) fn prepare(&mut self, algorithm: SortAlgorithm) {
         if self.sorter.algorithm() != algorithm {
             self.sorter = ParetoSorter::with_algorithm(algorithm);
         }
-        self.selected.reserve(points);
-        self.selected_rank.reserve(points);
-        self.selected_crowding.reserve(points);
     }
 
     /// Selects `min(keep, n)` survivors of the `n` points of `objectives`:
@@ -51,34 +48,39 @@ impl Survival {
         violations: &[f64],
         keep: usize,
     ) -> Result<(), ParetoError> {
-        let keep = keep.min(objectives.len());
+        self.kept = 0;
         self.sorter
             .order_into(objectives, Some(violations), &mut self.order)?;
-        let (rank, crowding) = (self.order.fronts.rank(), &self.order.crowding);
-        self.selected.clear();
-        self.selected_rank.clear();
-        self.selected_crowding.clear();
-        for &s in &self.order.order[..keep] {
-            self.selected.push(s);
-            self.selected_rank.push(rank[s]);
-            self.selected_crowding.push(crowding[s]);
-        }
+        self.kept = keep.min(objectives.len());
         Ok(())
     }
 
     /// Survivors (indices into the merged population), best first.
     pub(crate) fn selected(&self) -> &[usize] {
-        &self.selected
+        &self.order.order[..self.kept]
     }
 
-    /// Front rank (0-based) of each survivor.
-    pub(crate) fn selected_rank(&self) -> &[usize] {
-        &self.selected_rank
+    /// Front rank (0-based) of point `i` of the merged population.
+    pub(crate) fn rank(&self, i: usize) -> usize {
+        self.order.fronts.rank()[i]
     }
 
-    /// Crowding distance of each survivor (within its merged front).
-    pub(crate) fn selected_crowding(&self) -> &[f64] {
-        &self.selected_crowding
+    /// Crowding distance of point `i` of the merged population (within its
+    /// front).
+    pub(crate) fn crowding(&self, i: usize) -> f64 {
+        self.order.crowding[i]
+    }
+
+    /// Front rank of each survivor.
+    #[cfg(test)]
+    fn selected_rank(&self) -> Vec<usize> {
+        self.selected().iter().map(|&s| self.rank(s)).collect()
+    }
+
+    /// Crowding distance of each survivor.
+    #[cfg(test)]
+    fn selected_crowding(&self) -> Vec<f64> {
+        self.selected().iter().map(|&s| self.crowding(s)).collect()
     }
 }
 
@@ -112,9 +114,9 @@ pub fn survivors(
     keep: usize,
 ) -> Result<Vec<usize>, ParetoError> {
     let matrix = ObjectiveMatrix::new(objective_values, objectives)?;
-    let mut survival = Survival::new(keep, SortAlgorithm::Auto);
+    let mut survival = Survival::new(SortAlgorithm::Auto);
     survival.select(matrix, violations, keep)?;
-    Ok(survival.selected)
+    Ok(survival.selected().to_vec())
 }
 
 #[cfg(test)]
@@ -125,7 +127,7 @@ mod tests {
     fn ranks_and_crowding_come_from_the_merged_fronts() {
         let f = [0.0, 1.0, 0.1, 0.9, 0.6, 0.3, 1.0, 0.0, 1.0, 1.0, 2.0, 2.0];
         let m = ObjectiveMatrix::new(&f, 2).unwrap();
-        let mut s = Survival::new(5, SortAlgorithm::Auto);
+        let mut s = Survival::new(SortAlgorithm::Auto);
         s.select(m, &[0.0; 6], 5).unwrap();
         // Front 0 = {0, 1, 2, 3}: the extremes 0 and 3 (+inf, by index), then
         // point 2 (1.8), then point 1 (1.3); then front 1 = {4, 5} cut to 4.

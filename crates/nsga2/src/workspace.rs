@@ -59,7 +59,7 @@ impl Workspace {
         let slots = n + params.max_offspring();
         self.current.resize(slots, n, dimension, objectives);
         self.next.resize(slots, n, dimension, objectives);
-        self.survival.prepare(slots, algorithm);
+        self.survival.prepare(algorithm);
         let (a, b) = match params.flavor() {
             Nsga2Flavor::Deb => (n, n),
             Nsga2Flavor::Seshadri => (params.mating_pool(), params.tournament_size()),
