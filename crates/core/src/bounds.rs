@@ -97,6 +97,8 @@ impl Bounds {
     }
 
     /// `value` clamped to the bounds of variable `j`.
+    // Inline across crates: the optimizers call it once per updated variable.
+    #[inline]
     pub fn clamp(&self, j: usize, value: f64) -> f64 {
         value.clamp(self.lower[j], self.upper[j])
     }

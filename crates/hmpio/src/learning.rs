@@ -117,9 +117,9 @@ impl HierarchicalLearning {
     pub fn apply(&self, lesson: &Lesson, view: &FollowerView<'_>, position: &mut [f64]) {
         let d = lesson.dimension;
         let teacher = view.position_of_rank(lesson.teacher_rank);
-        // `Bounds::clamp(d, ·)`, written out so that it inlines.
-        position[d] = (teacher[d] + self.learning_error * lesson.noise)
-            .clamp(view.bounds.lower()[d], view.bounds.upper()[d]);
+        position[d] = view
+            .bounds
+            .clamp(d, teacher[d] + self.learning_error * lesson.noise);
     }
 }
 
