@@ -129,12 +129,11 @@ pub fn gd_with(
     params: DistanceParams,
 ) -> Result<f64> {
     let params = params.check()?;
-    let (a, _) = check_pair(approximation, reference_front, objectives, "GD")?;
+    check_pair(approximation, reference_front, objectives, "GD")?;
     Ok(power_mean(
         approximation,
         reference_front,
         objectives,
-        a,
         params,
         squared_euclidean,
     ))
@@ -174,12 +173,11 @@ pub fn igd_with(
     params: DistanceParams,
 ) -> Result<f64> {
     let params = params.check()?;
-    let (_, z) = check_pair(approximation, reference_front, objectives, "IGD")?;
+    check_pair(approximation, reference_front, objectives, "IGD")?;
     Ok(power_mean(
         reference_front,
         approximation,
         objectives,
-        z,
         params,
         squared_euclidean,
     ))
@@ -201,13 +199,12 @@ pub fn igd_with(
 /// # Errors
 /// As [`gd`].
 pub fn igd_plus(approximation: &[f64], reference_front: &[f64], objectives: usize) -> Result<f64> {
-    let (_, z) = check_pair(approximation, reference_front, objectives, "IGD+")?;
+    check_pair(approximation, reference_front, objectives, "IGD+")?;
     // Over z ∈ Z, distance from z to a ∈ A: d⁺(z, a).
     Ok(power_mean(
         reference_front,
         approximation,
         objectives,
-        z,
         DistanceParams::new(),
         squared_plus_distance,
     ))
@@ -227,12 +224,11 @@ pub fn igd_plus(approximation: &[f64], reference_front: &[f64], objectives: usiz
 /// # Errors
 /// As [`gd`].
 pub fn gd_plus(approximation: &[f64], reference_front: &[f64], objectives: usize) -> Result<f64> {
-    let (a, _) = check_pair(approximation, reference_front, objectives, "GD+")?;
+    check_pair(approximation, reference_front, objectives, "GD+")?;
     Ok(power_mean(
         approximation,
         reference_front,
         objectives,
-        a,
         DistanceParams::new(),
         |a, z| squared_plus_distance(z, a),
     ))
@@ -263,12 +259,12 @@ pub(crate) fn check_pair(
 }
 
 /// `( mean or sum over u ∈ U of min_{v∈V} dist(u, v)^p )^{1/p}`, where
-/// `squared_dist` gives `dist²`.
+/// `squared_dist` gives `dist²`; `U` (`outer`) is non-empty (checked by
+/// [`check_pair`]).
 fn power_mean(
     outer: &[f64],
     inner: &[f64],
     m: usize,
-    outer_len: usize,
     params: DistanceParams,
     squared_dist: impl Fn(&[f64], &[f64]) -> f64,
 ) -> f64 {
@@ -282,7 +278,7 @@ fn power_mean(
             .sqrt();
         sum += if p == 1.0 { nearest } else { nearest.powf(p) };
     }
-    let n = outer_len as f64;
+    let n = (outer.len() / m) as f64;
     let root = |s: f64| if p == 1.0 { s } else { s.powf(1.0 / p) };
     match params.variant {
         GdVariant::PowerMean => root(sum / n),
