@@ -31,6 +31,19 @@ fn algorithms_for(m: usize) -> Vec<HypervolumeAlgorithm> {
         .collect()
 }
 
+/// The hypervolume by every algorithm for `m` objectives, asserting they all
+/// agree (within [`close`]); returns the first algorithm's value.
+fn agreed_hypervolume(pts: &[f64], m: usize, reference: &[f64], context: &str) -> f64 {
+    let values: Vec<f64> = algorithms_for(m)
+        .into_iter()
+        .map(|a| hypervolume_with(pts, m, reference, a).unwrap())
+        .collect();
+    for v in &values {
+        assert!(close(*v, values[0]), "{context}: {values:?}");
+    }
+    values[0]
+}
+
 #[test]
 fn spec_vector_2d() {
     let front = [0.0, 1.0, 0.5, 0.5, 1.0, 0.0];
@@ -165,14 +178,7 @@ fn algorithms_agree_on_larger_fronts() {
     for m in 2..=6 {
         for (n, seed) in [(60usize, 1u64), (150, 2)] {
             let pts = sphere(n, m, seed + 10 * m as u64);
-            let r = vec![1.1; m];
-            let values: Vec<f64> = algorithms_for(m)
-                .into_iter()
-                .map(|a| hypervolume_with(&pts, m, &r, a).unwrap())
-                .collect();
-            for v in &values {
-                assert!(close(*v, values[0]), "m = {m}, n = {n}: {values:?}");
-            }
+            agreed_hypervolume(&pts, m, &vec![1.1; m], &format!("m = {m}, n = {n}"));
         }
     }
 }
@@ -187,15 +193,9 @@ fn algorithms_agree_with_dominated_points_and_heavy_ties() {
                 .map(|_| f64::from(rng.random_range(0..6)))
                 .collect();
             let r = vec![6.0; m];
-            let values: Vec<f64> = algorithms_for(m)
-                .into_iter()
-                .map(|a| hypervolume_with(&pts, m, &r, a).unwrap())
-                .collect();
-            for v in &values {
-                assert!(close(*v, values[0]), "m = {m}: {values:?}");
-            }
+            let value = agreed_hypervolume(&pts, m, &r, &format!("m = {m}"));
             if n <= 30 || m <= 3 {
-                assert!(close(values[0], grid_hypervolume(&pts, m, &r)));
+                assert!(close(value, grid_hypervolume(&pts, m, &r)));
             }
         }
     }
