@@ -4,16 +4,19 @@
 #[path = "../../mpio/tests/common/mod.rs"]
 mod common;
 
-use common::{bnh, half_feasible, parse_evaluation_log, zdt1, Logged, OwnedView, Views};
-use loft_core::{Bounds, Budget, CountingProblem, FnProblem, NoopObserver, Optimizer, Problem};
+use common::{bnh, half_feasible, parse_evaluation_log, zdt1, Logged};
+use loft_core::{
+    Bounds, Budget, CountingProblem, FnProblem, NoopObserver, Optimizer, Problem,
+    RecordingObserver, Snapshot,
+};
 use loft_hmpio::{leader_count, LearningNoise, ModifiedMpio, ModifiedMpioParams};
 use loft_mpio::{BasicMpio, MpioParams};
 use loft_pareto::{constrained_dominates, pareto_order, ObjectiveMatrix, ParetoOrder};
 use proptest::prelude::*;
 
-fn order_of(view: &OwnedView, m: usize, constrained: bool) -> ParetoOrder {
+fn order_of(view: &Snapshot, m: usize, constrained: bool) -> ParetoOrder {
     pareto_order(
-        ObjectiveMatrix::new(&view.objectives, m).unwrap(),
+        ObjectiveMatrix::new(&view.objective_values, m).unwrap(),
         constrained.then_some(view.violations.as_slice()),
     )
     .unwrap()
@@ -24,7 +27,7 @@ fn table_2_runs_780_base_evaluations_and_ends_with_20_pigeons() {
     let problem = CountingProblem::new(zdt1(5));
     let hmpio = ModifiedMpio::new(ModifiedMpioParams::paper()).unwrap();
     assert_eq!(hmpio.name(), "hmpio");
-    let mut views = Views::default();
+    let mut views = RecordingObserver::default();
     let out = hmpio
         .run(&problem, Budget::unlimited(), 4, &mut views)
         .unwrap();
@@ -32,10 +35,10 @@ fn table_2_runs_780_base_evaluations_and_ends_with_20_pigeons() {
     assert_eq!(problem.count(), 780);
     assert_eq!(out.population.len(), 20);
     assert_eq!(out.iterations, 20);
-    assert_eq!(views.0.len(), 20);
+    assert_eq!(views.snapshots.len(), 20);
     assert_eq!(
         views
-            .0
+            .snapshots
             .iter()
             .map(|v| v.violations.len())
             .collect::<Vec<_>>(),
@@ -195,12 +198,12 @@ proptest! {
             f[0] = x.iter().map(|v| v * v).sum();
             f[1] = x.iter().map(|v| (v - 1.0) * (v - 1.0)).sum();
         }).unwrap();
-        let mut views = Views::default();
+        let mut views = RecordingObserver::default();
         let out = ModifiedMpio::new(params.clone()).unwrap()
             .run(&problem, Budget::unlimited(), seed, &mut views).unwrap();
         prop_assert_eq!(out.evaluations.base, params.base_evaluations());
         let nd = params.shared.reduction;
-        for pair in views.0.windows(2) {
+        for pair in views.snapshots.windows(2) {
             let (old, new) = (&pair[0], &pair[1]);
             let n = old.violations.len();
             let order = order_of(old, 2, false);
@@ -211,8 +214,8 @@ proptest! {
                 let x = &new.decisions[k * d..(k + 1) * d];
                 prop_assert!(bounds.contains(x));
                 prop_assert!(!constrained_dominates(
-                    &old.objectives[2 * i..2 * i + 2], old.violations[i],
-                    &new.objectives[2 * k..2 * k + 2], new.violations[k]));
+                    &old.objective_values[2 * i..2 * i + 2], old.violations[i],
+                    &new.objective_values[2 * k..2 * k + 2], new.violations[k]));
                 let rank = order.rank[i];
                 if rank <= leaders {
                     continue;

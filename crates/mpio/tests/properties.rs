@@ -3,9 +3,10 @@
 
 mod common;
 
-use common::{bnh, half_feasible, parse_evaluation_log, Logged, OwnedView, Views};
+use common::{bnh, half_feasible, parse_evaluation_log, Logged};
 use loft_core::{
     Bounds, Budget, FnProblem, FnProblemWithConstraints, NoopObserver, Optimizer, Problem,
+    RecordingObserver, Snapshot,
 };
 use loft_mpio::{recreate_while_infeasible, BasicMpio, GlobalBestDraw, MpioParams, RandomDraws};
 use loft_pareto::{constrained_dominates, pareto_order, ObjectiveMatrix};
@@ -15,13 +16,13 @@ use proptest::prelude::*;
 /// the next one: the survivors (ranks <= n - N_d on the previous view's
 /// Pareto sorting scheme) in index order.
 fn survivors(
-    previous: &OwnedView,
+    previous: &Snapshot,
     objectives: usize,
     reduction: usize,
     constrained: bool,
 ) -> Vec<usize> {
     let order = pareto_order(
-        ObjectiveMatrix::new(&previous.objectives, objectives).unwrap(),
+        ObjectiveMatrix::new(&previous.objective_values, objectives).unwrap(),
         constrained.then_some(previous.violations.as_slice()),
     )
     .unwrap();
@@ -85,18 +86,18 @@ proptest! {
             f[0] = x.iter().map(|v| v * v).sum();
             f[1] = x.iter().zip(&targets).map(|(v, t)| (v - t) * (v - t)).sum();
         }).unwrap();
-        let mut views = Views::default();
+        let mut views = RecordingObserver::default();
         let out = BasicMpio::new(params.clone()).unwrap()
             .run(&problem, Budget::unlimited(), seed, &mut views).unwrap();
         prop_assert_eq!(out.evaluations.base, params.base_evaluations());
-        for v in &views.0 {
+        for v in &views.snapshots {
             for x in v.decisions.chunks(d) {
                 prop_assert!(bounds.contains(x), "{:?} outside {:?}", x, bounds);
             }
         }
         prop_assert!(out.population.decision_matrix().chunks(d).all(|x| bounds.contains(x)));
         let step = params.velocity_lower.abs().max(params.velocity_upper.abs());
-        for pair in views.0.windows(2) {
+        for pair in views.snapshots.windows(2) {
             let (old, new) = (&pair[0], &pair[1]);
             let map = survivors(old, 2, params.reduction, false);
             prop_assert_eq!(map.len(), new.violations.len());
@@ -106,8 +107,8 @@ proptest! {
                     prop_assert!(moved <= step * bounds.width(j) + 1e-12, "moved {}", moved);
                 }
                 prop_assert!(!constrained_dominates(
-                    &old.objectives[2 * i..2 * i + 2], old.violations[i],
-                    &new.objectives[2 * k..2 * k + 2], new.violations[k],
+                    &old.objective_values[2 * i..2 * i + 2], old.violations[i],
+                    &new.objective_values[2 * k..2 * k + 2], new.violations[k],
                 ));
             }
         }
@@ -164,7 +165,7 @@ fn recreation_and_retention_in_whole_runs() {
                 ),
                 (Box::new(Logged::new(bnh())), 2),
             ] {
-                let mut views = Views::default();
+                let mut views = RecordingObserver::default();
                 let out = BasicMpio::new(params.clone())
                     .unwrap()
                     .run(problem.as_problem(), Budget::unlimited(), seed, &mut views)
@@ -177,13 +178,13 @@ fn recreation_and_retention_in_whole_runs() {
                 if limit == 0 {
                     assert_eq!(out.evaluations.recreations, 0);
                 }
-                for pair in views.0.windows(2) {
+                for pair in views.snapshots.windows(2) {
                     let (old, new) = (&pair[0], &pair[1]);
                     for (k, &i) in survivors(old, m, 2, true).iter().enumerate() {
                         assert!(!constrained_dominates(
-                            &old.objectives[m * i..m * i + m],
+                            &old.objective_values[m * i..m * i + m],
                             old.violations[i],
-                            &new.objectives[m * k..m * k + m],
+                            &new.objective_values[m * k..m * k + m],
                             new.violations[k],
                         ));
                     }

@@ -4,15 +4,17 @@
 
 mod common;
 
-use common::{bnh, zdt1, Views};
-use loft_core::{Budget, CountingProblem, NoopObserver, OptimizeError, Optimizer};
+use common::{bnh, zdt1};
+use loft_core::{
+    Budget, CountingProblem, NoopObserver, OptimizeError, Optimizer, RecordingObserver,
+};
 use loft_mpio::{BasicMpio, GlobalBestDraw, MpioParams, RandomDraws};
 
 #[test]
 fn table_2_runs_780_base_evaluations_and_ends_with_20_pigeons() {
     let problem = CountingProblem::new(zdt1(5));
     let mpio = BasicMpio::new(MpioParams::paper()).unwrap();
-    let mut views = Views::default();
+    let mut views = RecordingObserver::default();
     let out = mpio
         .run(&problem, Budget::unlimited(), 11, &mut views)
         .unwrap();
@@ -22,16 +24,18 @@ fn table_2_runs_780_base_evaluations_and_ends_with_20_pigeons() {
     assert_eq!(out.population.len(), 20);
     assert_eq!(out.iterations, 20);
     // The observer sees Nc = 1..=20 with N = 58, 56, ..., 20 pigeons.
-    assert_eq!(views.0.len(), 20);
+    assert_eq!(views.snapshots.len(), 20);
     let mut evaluations = 0;
-    for (k, v) in views.0.iter().enumerate() {
+    for (k, v) in views.snapshots.iter().enumerate() {
         let n = 58 - 2 * k;
         assert_eq!(v.iteration, k as u64 + 1);
         assert_eq!(v.violations.len(), n);
         assert_eq!(v.decisions.len(), 5 * n);
         // Round k evaluates the N - N_d pigeons that are not deleted.
         evaluations += if k == 0 { 58 } else { n as u64 };
-        assert_eq!(v.base, evaluations);
+        assert_eq!(v.evaluations.base, evaluations);
+        assert_eq!(v.evaluations.recreations, 0);
+        assert_eq!(v.objectives, 2);
     }
     // The first front is non-empty, ascending, and mutually non-dominated.
     let front = &out.first_front;
@@ -95,7 +99,7 @@ fn an_evaluation_cap_stops_mid_round_exactly_at_the_cap() {
     let problem = CountingProblem::new(zdt1(5));
     let mpio = BasicMpio::new(MpioParams::paper()).unwrap();
     // 58 + 56 = 114 after round 2; the cap of 150 falls in round 3.
-    let mut views = Views::default();
+    let mut views = RecordingObserver::default();
     let out = mpio
         .run(&problem, Budget::evaluations(150), 1, &mut views)
         .unwrap();
@@ -104,7 +108,7 @@ fn an_evaluation_cap_stops_mid_round_exactly_at_the_cap() {
     assert_eq!(out.iterations, 3);
     // The round in which the budget ran out still deletes its N_d worst.
     assert_eq!(out.population.len(), 54);
-    assert_eq!(views.0.len(), 3);
+    assert_eq!(views.snapshots.len(), 3);
 }
 
 #[test]

@@ -1,11 +1,11 @@
-//! Test problems and observers shared by the integration tests.
+//! Test problems shared by the integration tests (observers: loft-core's
+//! `RecordingObserver`).
 #![allow(dead_code)]
 
 use std::sync::Mutex;
 
 use loft_core::{
-    Bounds, Evaluation, EvaluationError, FnProblem, FnProblemWithConstraints, IterationView,
-    Observer, Problem,
+    Bounds, Evaluation, EvaluationError, FnProblem, FnProblemWithConstraints, Problem,
 };
 
 /// ZDT1 with `n` variables (Pareto set: x_2.. = 0; front f2 = 1 - sqrt(f1)).
@@ -80,33 +80,6 @@ impl<P: Problem> Problem for Logged<P> {
         self.inner.evaluate(x, out)?;
         self.violations.lock().unwrap().push(out.violation());
         Ok(())
-    }
-}
-
-/// Keeps every view as owned data.
-#[derive(Default)]
-pub struct Views(pub Vec<OwnedView>);
-
-#[derive(Debug, Clone)]
-pub struct OwnedView {
-    pub iteration: u64,
-    pub base: u64,
-    pub recreations: u64,
-    pub decisions: Vec<f64>,
-    pub objectives: Vec<f64>,
-    pub violations: Vec<f64>,
-}
-
-impl Observer for Views {
-    fn observe(&mut self, v: &IterationView<'_>) {
-        self.0.push(OwnedView {
-            iteration: v.iteration,
-            base: v.evaluations.base,
-            recreations: v.evaluations.recreations,
-            decisions: v.decisions.to_vec(),
-            objectives: v.objective_values.to_vec(),
-            violations: v.violations.to_vec(),
-        });
     }
 }
 
