@@ -112,10 +112,7 @@ pub fn jittered_scenario(scenario: &Scenario, sigma: f64, seed: u64) -> Result<S
         uav.y += draw();
         uav.h += draw();
     }
-    jittered.validate().map_err(|e| HarnessError::Scenario {
-        file: format!("jitter {sigma} m, seed {seed}"),
-        message: e.to_string(),
-    })?;
+    validate_scenario(&jittered, &format!("jitter {sigma} m, seed {seed}"))?;
     Ok(jittered)
 }
 
@@ -169,16 +166,32 @@ pub fn check_flocking(config: &FlockingConfig) -> Result<EqualBudget> {
             reason: "name at least one algorithm".into(),
         });
     }
-    config
-        .scenario
-        .validate()
-        .map_err(|e| HarnessError::Scenario {
-            file: config.scenario_source.clone(),
-            message: e.to_string(),
-        })?;
+    validate_scenario(&config.scenario, &config.scenario_source)?;
     jittered_scenario(&config.scenario, config.jitter, 0)?;
-    let budget = scenario_budget(&config.scenario, &config.scenario_source)?;
-    for &a in &config.algorithms {
+    checked_budget(
+        &config.scenario,
+        &config.scenario_source,
+        &config.algorithms,
+    )
+}
+
+/// [`Scenario::validate`] with the error naming where the scenario came from.
+pub(crate) fn validate_scenario(scenario: &Scenario, source: &str) -> Result<()> {
+    scenario.validate().map_err(|e| HarnessError::Scenario {
+        file: source.into(),
+        message: e.to_string(),
+    })
+}
+
+/// The scenario's equal budget, checked to build the controller of every
+/// one of `algorithms` (shared by the flocking and snapshot checks).
+pub(crate) fn checked_budget(
+    scenario: &Scenario,
+    source: &str,
+    algorithms: &[Algorithm],
+) -> Result<EqualBudget> {
+    let budget = scenario_budget(scenario, source)?;
+    for &a in algorithms {
         flight_controller(a, &budget)?;
     }
     Ok(budget)

@@ -27,7 +27,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::algorithms::{Algorithm, EqualBudget};
 use crate::errors::{HarnessError, Result};
-use crate::flocking::{flight_controller, fly_once, scenario_budget};
+use crate::flocking::{checked_budget, flight_controller, fly_once, validate_scenario};
 use crate::fronts::feasible_front;
 use crate::runner::{run_indexed, RunOptions};
 
@@ -107,15 +107,19 @@ pub struct FrozenProblem {
 }
 
 impl FrozenProblem {
+    /// One objective vector `(Cost1, Cost2)` in the reference front's
+    /// normalisation: `(f - ideal) / scale` per objective.
+    pub(crate) fn normalise_point(&self, f: &[f64]) -> [f64; 2] {
+        [
+            (f[0] - self.ideal[0]) / self.scale[0],
+            (f[1] - self.ideal[1]) / self.scale[1],
+        ]
+    }
+
     fn normalise(&self, front: &[f64]) -> Vec<f64> {
         front
             .chunks(2)
-            .flat_map(|p| {
-                [
-                    (p[0] - self.ideal[0]) / self.scale[0],
-                    (p[1] - self.ideal[1]) / self.scale[1],
-                ]
-            })
+            .flat_map(|f| self.normalise_point(f))
             .collect()
     }
 }
@@ -260,17 +264,12 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
             "name at least one algorithm",
         ));
     }
-    config
-        .scenario
-        .validate()
-        .map_err(|e| HarnessError::Scenario {
-            file: config.scenario_source.clone(),
-            message: e.to_string(),
-        })?;
-    let budget = scenario_budget(&config.scenario, &config.scenario_source)?;
-    for &a in &config.algorithms {
-        flight_controller(a, &budget)?;
-    }
+    validate_scenario(&config.scenario, &config.scenario_source)?;
+    let budget = checked_budget(
+        &config.scenario,
+        &config.scenario_source,
+        &config.algorithms,
+    )?;
     let ts = config.scenario.simulation.ts;
     let steps = config.scenario.steps();
     let mut decision_steps = Vec::new();
@@ -443,10 +442,7 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
             })?;
             (hv, igd)
         };
-        let chosen_normalised = [
-            (r.chosen[0] - p.ideal[0]) / p.scale[0],
-            (r.chosen[1] - p.ideal[1]) / p.scale[1],
-        ];
+        let chosen_normalised = p.normalise_point(&r.chosen);
         let extent = if normalised.len() >= 4 {
             let c1 = normalised.iter().step_by(2);
             c1.clone().copied().fold(f64::NEG_INFINITY, f64::max)

@@ -443,34 +443,25 @@ fn figures(results: &SnapshotResults, folder: &OutputFolder) -> Result<()> {
         .iter()
         .map(|&q| {
             let p = &results.problems[q];
-            let mut series = vec![Series {
-                label: "reference".into(),
-                points: p
-                    .reference_front
+            let normalised_points = |front: &[f64]| -> Vec<(f64, f64)> {
+                front
                     .chunks(2)
                     .map(|f| {
-                        (
-                            (f[0] - p.ideal[0]) / p.scale[0],
-                            (f[1] - p.ideal[1]) / p.scale[1],
-                        )
+                        let [a, b] = p.normalise_point(f);
+                        (a, b)
                     })
-                    .collect(),
+                    .collect()
+            };
+            let mut series = vec![Series {
+                label: "reference".into(),
+                points: normalised_points(&p.reference_front),
                 color: plotters::style::RGBColor(0, 0, 0),
             }];
             for &a in &results.config.algorithms {
                 if let Some(r) = runs_of(results, q, a).find(|r| r.repeat == 0) {
                     series.push(Series {
                         label: a.name().into(),
-                        points: r
-                            .front
-                            .chunks(2)
-                            .map(|f| {
-                                (
-                                    (f[0] - p.ideal[0]) / p.scale[0],
-                                    (f[1] - p.ideal[1]) / p.scale[1],
-                                )
-                            })
-                            .collect(),
+                        points: normalised_points(&r.front),
                         color: algorithm_color(a.name()),
                     });
                 }
