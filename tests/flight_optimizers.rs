@@ -96,14 +96,10 @@ fn nsga2_flies_the_paper_scenario_with_the_equal_budget() {
     check_paper_flight(&nsga2, Budget::evaluations(780), 1);
 }
 
-/// The paper's published figures next to ours (not a check: prints a table).
-/// `cargo test --release --test flight_optimizers -- --ignored --nocapture`
-#[test]
-#[ignore = "report for docs; run by hand"]
-fn report_paper_flights() {
-    let scenario = Scenario::paper();
-    let optimizers: Vec<(Box<dyn Optimizer>, Budget)> = vec![
-        (Box::new(ConstantWeights::new()), Budget::unlimited()),
+/// The four controllers of the paper comparison with their per-decision budgets
+/// (the equal budget of Eq. 27), for the report and measurement runs below.
+fn paper_controllers() -> Vec<(Box<dyn Optimizer>, Budget)> {
+    vec![
         (
             Box::new(ModifiedMpio::new(ModifiedMpioParams::paper()).unwrap()),
             Budget::unlimited(),
@@ -116,7 +112,17 @@ fn report_paper_flights() {
             Box::new(Nsga2::new(Nsga2Params::paper_equal_budget()).unwrap()),
             Budget::evaluations(780),
         ),
-    ];
+        (Box::new(ConstantWeights::new()), Budget::unlimited()),
+    ]
+}
+
+/// The paper's published figures next to ours (not a check: prints a table).
+/// `cargo test --release --test flight_optimizers -- --ignored --nocapture`
+#[test]
+#[ignore = "report for docs; run by hand"]
+fn report_paper_flights() {
+    let scenario = Scenario::paper();
+    let optimizers = paper_controllers();
     let seeds: Vec<u64> = (1..=5).collect();
     let names = [
         "region_iv_entry_time",
@@ -183,21 +189,7 @@ fn process_cpu_seconds() -> Option<f64> {
 #[ignore = "measurement for docs/performance.md; run by hand"]
 fn cpu_time_of_paper_flights() {
     let scenario = Scenario::paper();
-    let optimizers: Vec<(Box<dyn Optimizer>, Budget)> = vec![
-        (
-            Box::new(ModifiedMpio::new(ModifiedMpioParams::paper()).unwrap()),
-            Budget::unlimited(),
-        ),
-        (
-            Box::new(BasicMpio::new(MpioParams::paper()).unwrap()),
-            Budget::unlimited(),
-        ),
-        (
-            Box::new(Nsga2::new(Nsga2Params::paper_equal_budget()).unwrap()),
-            Budget::evaluations(780),
-        ),
-        (Box::new(ConstantWeights::new()), Budget::unlimited()),
-    ];
+    let optimizers = paper_controllers();
     let flights = 4;
     for (optimizer, budget) in &optimizers {
         let (cpu0, wall0) = (process_cpu_seconds(), std::time::Instant::now());
