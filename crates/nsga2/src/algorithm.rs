@@ -16,7 +16,6 @@ use crate::operators::{
 use crate::params::{Nsga2Flavor, Nsga2Params, ValidNsga2Params};
 use crate::selection::{
     deb_tournament, for_each_deb_pair, seshadri_tournament_selection, two_permutations,
-    RankedPopulation,
 };
 use crate::workspace::{with_workspace, Workspace};
 
@@ -312,15 +311,7 @@ impl<'a> Run<'a> {
             &mut self.workspace.scratch_b,
             rng,
         );
-        let g = &mut self.workspace.current;
-        let ranked = RankedPopulation {
-            objectives: m,
-            objective_values: &g.objective_values[..n * m],
-            violations: &g.violations[..n],
-            rank: &g.rank,
-            crowding: &g.crowding,
-        };
-        let (parents, children) = g.decisions.split_at_mut(n * d);
+        let (ranked, parents, children) = self.workspace.current.breeding_view(n, d, m);
         let mut state = (rng, children);
         for_each_deb_pair(
             &self.workspace.scratch_a,
@@ -360,17 +351,9 @@ impl<'a> Run<'a> {
         let (eta_c, eta_m) = (self.params.crossover_eta(), self.params.mutation_eta());
         let p_c = self.params.crossover_probability();
         let bounds = self.bounds;
-        let g = &mut self.workspace.current;
-        let ranked = RankedPopulation {
-            objectives: m,
-            objective_values: &g.objective_values[..n * m],
-            violations: &g.violations[..n],
-            rank: &g.rank,
-            crowding: &g.crowding,
-        };
+        let (ranked, parents, children) = self.workspace.current.breeding_view(n, d, m);
         let pool = &mut self.workspace.scratch_a;
         seshadri_tournament_selection(ranked, pool, &mut self.workspace.scratch_b, rng);
-        let (parents, children) = g.decisions.split_at_mut(n * d);
         let row = |i: usize| i * d..(i + 1) * d;
         let mut made = 0;
         for _ in 0..pool.len() {

@@ -6,6 +6,7 @@ use std::cell::RefCell;
 use loft_pareto::SortAlgorithm;
 
 use crate::params::{Nsga2Flavor, ValidNsga2Params};
+use crate::selection::RankedPopulation;
 use crate::survival::Survival;
 
 /// One generation's storage: `slots` rows of decisions, objectives and
@@ -28,6 +29,29 @@ impl Generation {
         self.violations.resize(slots, 0.0);
         self.rank.resize(parents, 0);
         self.crowding.resize(parents, 0.0);
+    }
+
+    /// What breeding reads and writes, borrowed at once: the first `parents`
+    /// rows ranked (for the tournaments), their decisions, and the children's
+    /// decision rows after them.
+    // `always`: left to the inliner, the breeding loops lost ~0.3 % of
+    // paper_call's instructions to a worse layout.
+    #[inline(always)]
+    pub(crate) fn breeding_view(
+        &mut self,
+        parents: usize,
+        dimension: usize,
+        objectives: usize,
+    ) -> (RankedPopulation<'_>, &[f64], &mut [f64]) {
+        let ranked = RankedPopulation {
+            objectives,
+            objective_values: &self.objective_values[..parents * objectives],
+            violations: &self.violations[..parents],
+            rank: &self.rank,
+            crowding: &self.crowding,
+        };
+        let (parent_decisions, children) = self.decisions.split_at_mut(parents * dimension);
+        (ranked, parent_decisions, children)
     }
 }
 
