@@ -5,8 +5,9 @@
 //!
 //! `cargo bench --bench flock` (add `-- evaluation` etc. to filter).
 
+mod common;
+
 use std::hint::black_box;
-use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use loft_core::{Budget, Evaluation, NoopObserver, Optimizer, Problem};
@@ -104,9 +105,7 @@ fn flights(c: &mut Criterion) {
 
 criterion_group! {
     name = benches;
-    config = Criterion::default()
-        .warm_up_time(Duration::from_secs(1))
-        .measurement_time(Duration::from_secs(3));
+    config = common::short_measurement();
     targets = evaluation, decision, flights
 }
 criterion_main!(benches);

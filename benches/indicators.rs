@@ -9,11 +9,12 @@
 //! same inputs, and WFG over the 4-D sweep without bounding (the previous
 //! 5-D default) on the 5-D fronts, for same-run ratios.
 
+mod common;
+
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use loft_core::seeding::rng_from_seed;
 use loft_indicators::{hypervolume, hypervolume_with, HypervolumeAlgorithm};
 use rand::Rng;
-use std::time::Duration;
 
 /// `n` points on the positive part of the unit sphere in `m` dimensions.
 fn sphere(n: usize, m: usize, seed: u64) -> Vec<f64> {
@@ -121,9 +122,7 @@ fn baseline(c: &mut Criterion) {
 
 criterion_group! {
     name = benches;
-    config = Criterion::default()
-        .warm_up_time(Duration::from_secs(1))
-        .measurement_time(Duration::from_secs(3));
+    config = common::short_measurement();
     targets = hv2d, hv3d, hv4d, hv5d, baseline
 }
 criterion_main!(benches);

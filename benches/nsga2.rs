@@ -12,12 +12,10 @@
 
 mod common;
 
-use common::{allocations_per_call, zdt1, CountingAllocator};
-
-use std::time::Duration;
+use common::{allocations_per_call, bench_runs, zdt1, CountingAllocator};
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use loft_core::{rng_from_seed, Budget, Evaluator, NoopObserver, Optimizer, Problem};
+use loft_core::{rng_from_seed, Budget, Evaluator, Problem};
 use loft_nsga2::{polynomial_mutation_bounded, sbx_bounded, Nsga2, Nsga2Flavor, Nsga2Params};
 use loft_pareto::SortAlgorithm;
 use rand::Rng;
@@ -57,12 +55,9 @@ fn paper_size_variants() -> Vec<(&'static str, Nsga2, Budget)> {
 
 fn paper_size(c: &mut Criterion) {
     let problem = zdt1(5);
-    for (name, optimizer, budget) in paper_size_variants() {
-        let (allocations, _) = allocations_per_call(&optimizer, &problem, budget);
-        let evaluations = optimizer
-            .run(&problem, budget, 1, &mut NoopObserver)
-            .map(|o| o.evaluations.base)
-            .unwrap_or(0);
+    let variants = paper_size_variants();
+    for (name, optimizer, budget) in &variants {
+        let (allocations, evaluations) = allocations_per_call(optimizer, &problem, *budget);
         println!(
             "nsga2/paper-size/{name}: {allocations} heap allocations per call ({evaluations} evaluations)"
         );
@@ -75,16 +70,8 @@ fn paper_size(c: &mut Criterion) {
             variation_and_evaluation_only(&problem, seed)
         })
     });
-    for (name, optimizer, budget) in paper_size_variants() {
-        let mut seed = 0u64;
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                seed += 1;
-                optimizer
-                    .run(&problem, budget, seed, &mut NoopObserver)
-                    .expect("run")
-            })
-        });
+    for (name, optimizer, budget) in &variants {
+        bench_runs(&mut group, name, optimizer, &problem, *budget);
     }
     group.finish();
 }
@@ -154,24 +141,14 @@ fn zdt1_run(c: &mut Criterion) {
     for (name, optimizer) in &variants {
         let (allocations, _) = allocations_per_call(optimizer, &problem, budget);
         println!("nsga2/zdt1/{name}: {allocations} heap allocations per run");
-        let mut seed = 0u64;
-        group.bench_function(*name, |b| {
-            b.iter(|| {
-                seed += 1;
-                optimizer
-                    .run(&problem, budget, seed, &mut NoopObserver)
-                    .expect("run")
-            })
-        });
+        bench_runs(&mut group, name, optimizer, &problem, budget);
     }
     group.finish();
 }
 
 criterion_group! {
     name = benches;
-    config = Criterion::default()
-        .warm_up_time(Duration::from_secs(1))
-        .measurement_time(Duration::from_secs(3));
+    config = common::short_measurement();
     targets = paper_size, zdt1_run
 }
 criterion_main!(benches);

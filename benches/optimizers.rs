@@ -12,10 +12,10 @@
 
 mod common;
 
-use common::{allocations_per_call, zdt1, CountingAllocator};
+use common::{allocations_per_call, bench_runs, zdt1, CountingAllocator};
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use loft_core::{Budget, NoopObserver, Optimizer, Problem};
+use loft_core::{Budget, Optimizer, Problem};
 use loft_hmpio::{ModifiedMpio, ModifiedMpioParams};
 use loft_mpio::{BasicMpio, MpioParams};
 use loft_nsga2::{Nsga2, Nsga2Params};
@@ -87,15 +87,7 @@ fn bench_group(
     let mut group = c.benchmark_group(group_name);
     group.sample_size(sample_size);
     for (name, optimizer, budget) in &variants {
-        let mut seed = 0u64;
-        group.bench_function(*name, |b| {
-            b.iter(|| {
-                seed += 1;
-                optimizer
-                    .run(problem, *budget, seed, &mut NoopObserver)
-                    .expect("run")
-            })
-        });
+        bench_runs(&mut group, name, optimizer.as_ref(), problem, *budget);
     }
     group.finish();
 }

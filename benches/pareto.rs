@@ -7,6 +7,8 @@
 //! (a filter such as `sort/uniform/m2` restricts the run). Figures are in
 //! `docs/performance.md`.
 
+mod common;
+
 use std::time::Duration;
 
 use criterion::measurement::WallTime;
@@ -315,9 +317,7 @@ fn archive(c: &mut Criterion) {
 
 criterion_group! {
     name = benches;
-    config = Criterion::default()
-        .warm_up_time(Duration::from_secs(1))
-        .measurement_time(Duration::from_secs(3));
+    config = common::short_measurement();
     targets = sorting, small, crowding, inner_loop, order_small_2d, archive
 }
 criterion_main!(benches);

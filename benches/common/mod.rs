@@ -1,12 +1,28 @@
-//! Scaffolding shared by the optimizer benches: a counting global allocator
-//! (each bench binary installs it with `#[global_allocator]`), the ZDT1
-//! closure problem they all measure on, and the allocations-per-call probe.
+//! Scaffolding shared by the root benches: the short measurement settings
+//! they all use; and, for the optimizer benches, a counting global allocator
+//! (each of those bench binaries installs it with `#[global_allocator]`), the
+//! ZDT1 closure problem they measure on, the allocations-per-call probe and
+//! the seeded-runs bench.
+
+// Each bench binary compiles this module and uses only part of it.
+#![allow(dead_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Duration;
 
-use criterion::black_box;
+use criterion::measurement::WallTime;
+use criterion::{black_box, BenchmarkGroup, Criterion};
 use loft_core::{Bounds, Budget, FnProblem, NoopObserver, Optimizer, Problem};
+
+/// Criterion with a 1 s warm-up and 3 s of measurement: the machine is
+/// shared, so the defaults (3 s + 5 s per bench) would make a whole bench
+/// binary too long. Command-line flags still override both.
+pub fn short_measurement() -> Criterion {
+    Criterion::default()
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3))
+}
 
 /// Counts every allocation (and reallocation) made through the global allocator.
 pub struct CountingAllocator;
@@ -62,4 +78,25 @@ pub fn allocations_per_call(
     let evaluations = out.as_ref().map(|o| o.evaluations.base).unwrap_or(0);
     drop(black_box(out));
     (after - before, evaluations)
+}
+
+/// Benches whole runs of `optimizer` on `problem` within `budget` as `name`
+/// in `group`, with a new seed per iteration (so no two iterations replay the
+/// same run).
+pub fn bench_runs<O: Optimizer + ?Sized>(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    optimizer: &O,
+    problem: &dyn Problem,
+    budget: Budget,
+) {
+    let mut seed = 0u64;
+    group.bench_function(name, |b| {
+        b.iter(|| {
+            seed += 1;
+            optimizer
+                .run(problem, budget, seed, &mut NoopObserver)
+                .expect("run")
+        })
+    });
 }
