@@ -367,25 +367,30 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
                 .remaining_evaluations(evaluator.counts())
                 .unwrap_or(u64::MAX),
         };
-        let out_of_budget = fly_round(
-            p,
-            hierarchy,
-            &shape,
-            &round,
-            &ranking.rank()[..n],
-            ranking.order(),
-            &positions[..n * d],
-            Rows {
-                positions: &mut next_positions[..survivors * d],
-                velocities: &mut velocities[..survivors * d],
-                objectives: &mut objectives[..survivors * m],
-                violations: &mut violations[..survivors],
-                fresh: &mut fresh[..survivors],
-            },
-            candidate,
-            &mut evaluator,
-            &mut rng,
-        )?;
+        let rows = Rows {
+            positions: &mut next_positions[..survivors * d],
+            velocities: &mut velocities[..survivors * d],
+            objectives: &mut objectives[..survivors * m],
+            violations: &mut violations[..survivors],
+            fresh: &mut fresh[..survivors],
+        };
+        // The round's loop compiled for the dimension when it is small (see
+        // `fly_round`), for any other dimension with `D = 0`.
+        macro_rules! fly_round_of_dimension {
+            ($($dimension:literal)*) => {
+                match d {
+                    $($dimension => fly_round::<H, $dimension>(
+                        p, hierarchy, &shape, &round, &ranking.rank()[..n], ranking.order(),
+                        &positions[..n * d], rows, candidate, &mut evaluator, &mut rng,
+                    ),)*
+                    _ => fly_round::<H, 0>(
+                        p, hierarchy, &shape, &round, &ranking.rank()[..n], ranking.order(),
+                        &positions[..n * d], rows, candidate, &mut evaluator, &mut rng,
+                    ),
+                }
+            };
+        }
+        let out_of_budget = fly_round_of_dimension!(1 2 3 4 5 6 7 8)?;
         n = survivors;
         std::mem::swap(positions, next_positions);
         iteration += 1;
@@ -467,9 +472,15 @@ struct Rows<'a> {
 ///
 /// A function of its own: the engine's round loop around it keeps many
 /// buffers alive, and this inner loop gets the registers to itself.
+///
+/// `D` is the dimension if it is known at compile time (the engine calls a
+/// copy for each dimension up to 8), 0 otherwise: with a constant dimension
+/// every row is a fixed-length slice, so the per-dimension loops unroll and
+/// their length checks and remainder handling fold away. The operations and
+/// their order are the same, and so are the results, bit for bit.
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
-fn fly_round<H: Hierarchy + ?Sized>(
+fn fly_round<H: Hierarchy + ?Sized, const D: usize>(
     p: &MpioParams,
     hierarchy: &H,
     shape: &Shape<'_>,
@@ -482,7 +493,9 @@ fn fly_round<H: Hierarchy + ?Sized>(
     evaluator: &mut Evaluator<'_>,
     rng: &mut LoftRng,
 ) -> Result<bool, EvaluationError> {
-    let (d, m, bounds) = (shape.dimension, shape.objectives, shape.bounds);
+    debug_assert!(D == 0 || D == shape.dimension);
+    let d = if D == 0 { shape.dimension } else { D };
+    let (m, bounds) = (shape.objectives, shape.bounds);
     let global_best_per_pigeon = p.global_best_draw == GlobalBestDraw::PerPigeon;
     let archive_len = round.archive_decisions.len() / d;
     // Every per-dimension slice cut to `d` once, for the leaders' flights.
@@ -691,7 +704,9 @@ fn observe(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::operators::LeaderCoefficients;
     use proptest::prelude::*;
+    use rand::Rng;
 
     proptest! {
         /// Deleting rows by runs and copying the surviving rows by runs both
@@ -719,6 +734,179 @@ mod tests {
             prop_assert_eq!(&copied[..expected.len()], &expected[..]);
             // Nothing beyond the survivors is written.
             prop_assert!(copied[expected.len()..].iter().all(|&v| v == u32::MAX));
+        }
+    }
+
+    /// A follower rule that draws (so that a follower's place in the draw
+    /// sequence matters): the coordinate `rand · D` of the teacher of rank 1.
+    struct CopyFromBest;
+
+    impl Hierarchy for CopyFromBest {
+        fn leaders(&self, population: usize) -> usize {
+            population * 2 / 3
+        }
+
+        fn follow<U: UniformSource + ?Sized>(
+            &self,
+            view: &FollowerView<'_>,
+            position: &mut [f64],
+            uniforms: &mut U,
+        ) {
+            let j = ((uniforms.next_uniform() * view.dimension as f64) as usize)
+                .min(view.dimension - 1);
+            position[j] = view.position_of_rank(1)[j];
+        }
+    }
+
+    /// Runs one round of `fly_round::<_, D>` on a fixed random state of
+    /// `n` pigeons of dimension `d` (a constrained problem, so that some
+    /// candidates are re-created) and returns everything it wrote: the rows,
+    /// the generator's next draw and the evaluation counts.
+    fn one_round<const D: usize>(
+        d: usize,
+        draws: RandomDraws,
+        per_pigeon_best: bool,
+    ) -> RoundWrites {
+        let problem = loft_core::FnProblemWithConstraints::new(
+            "disc",
+            Bounds::unit(d).expect("d >= 1"),
+            2,
+            1,
+            |x, f, g| {
+                f[0] = x[0];
+                f[1] = x.iter().skip(1).sum::<f64>() + 1.0 - x[0];
+                // Infeasible outside a disc around the centre.
+                g[0] = x.iter().map(|v| (v - 0.5) * (v - 0.5)).sum::<f64>() - 0.2;
+            },
+        )
+        .expect("a valid problem");
+        let mut params = MpioParams::paper();
+        params.random_draws = draws;
+        if per_pigeon_best {
+            params.global_best_draw = GlobalBestDraw::PerPigeon;
+        }
+        let checked = params.check().expect("valid");
+        let p = checked.params();
+        let n = 12;
+        let mut rng = rng_from_seed(99);
+        let mut fill = |len: usize, scale: f64| -> Vec<f64> {
+            (0..len).map(|_| scale * rng.random::<f64>()).collect()
+        };
+        let previous = fill(n * d, 1.0);
+        let mut velocities = fill(n * d, 0.05);
+        let mut objectives = fill(n * 2, 1.0);
+        let mut violations: Vec<f64> = fill(n, 1.0)
+            .into_iter()
+            .map(|v| if v < 0.5 { 0.0 } else { v })
+            .collect();
+        let archive = fill(4 * d, 1.0);
+        let landmark = fill(d, 1.0);
+        // Ranks: a fixed permutation; the two worst are doomed.
+        let ranks: Vec<usize> = (0..n).map(|i| (i * 5) % n + 1).collect();
+        let mut order = vec![0; n];
+        for (i, &r) in ranks.iter().enumerate() {
+            order[r - 1] = i;
+        }
+        let survivors = n - 2;
+        let doomed: Vec<usize> = {
+            let mut v: Vec<usize> = order[survivors..].to_vec();
+            v.sort_unstable();
+            v
+        };
+        let mut next = vec![0.0; survivors * d];
+        copy_surviving_rows(&previous, &mut next, d, n, &doomed);
+        delete_rows(&mut velocities, d, n, &doomed);
+        delete_rows(&mut objectives, 2, n, &doomed);
+        delete_rows(&mut violations, 1, n, &doomed);
+        let mut fresh = vec![false; survivors];
+        let (velocity_lower, velocity_upper): (Vec<f64>, Vec<f64>) = (0..d)
+            .map(|j| checked.velocity_limit(problem.bounds(), j))
+            .unzip();
+        let shape = Shape {
+            dimension: d,
+            objectives: 2,
+            bounds: problem.bounds(),
+            velocity_lower: &velocity_lower,
+            velocity_upper: &velocity_upper,
+        };
+        let hierarchy = CopyFromBest;
+        let round = Round {
+            leaders: hierarchy.leaders(n),
+            survivors,
+            coefficients: LeaderCoefficients::at(3, 20, 0.3, 3.0),
+            landmark: &landmark,
+            archive_decisions: &archive,
+            global_best: 2,
+            evaluations_allowed: u64::MAX,
+        };
+        let mut evaluator = Evaluator::new(&problem).expect("valid");
+        let mut candidate = vec![0.0; 2];
+        let out_of_budget = fly_round::<_, D>(
+            p,
+            &hierarchy,
+            &shape,
+            &round,
+            &ranks,
+            &order,
+            &previous,
+            Rows {
+                positions: &mut next,
+                velocities: &mut velocities[..survivors * d],
+                objectives: &mut objectives[..survivors * 2],
+                violations: &mut violations[..survivors],
+                fresh: &mut fresh,
+            },
+            &mut candidate,
+            &mut evaluator,
+            &mut rng,
+        )
+        .expect("evaluations succeed");
+        assert!(!out_of_budget);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect();
+        RoundWrites {
+            positions: bits(&next),
+            velocities: bits(&velocities[..survivors * d]),
+            objectives: bits(&objectives[..survivors * 2]),
+            violations: bits(&violations[..survivors]),
+            fresh,
+            next_draw: rng.random(),
+            counts: evaluator.counts(),
+        }
+    }
+
+    /// What one round wrote, floating-point values as bit patterns.
+    #[derive(Debug, PartialEq)]
+    struct RoundWrites {
+        positions: Vec<u64>,
+        velocities: Vec<u64>,
+        objectives: Vec<u64>,
+        violations: Vec<u64>,
+        fresh: Vec<bool>,
+        next_draw: u64,
+        counts: loft_core::EvaluationCounts,
+    }
+
+    /// The round compiled for a constant dimension equals the generic one,
+    /// bit for bit and draw for draw, whatever the draw options (leaders,
+    /// followers, re-creations and retention all happen in the round).
+    #[test]
+    fn dimension_specialised_rounds_equal_the_generic_round() {
+        for draws in [RandomDraws::PerPigeon, RandomDraws::PerDimension] {
+            for per_pigeon_best in [false, true] {
+                let generic = one_round::<0>(5, draws, per_pigeon_best);
+                assert_eq!(generic.counts.base, 10);
+                assert!(
+                    generic.counts.recreations > 0,
+                    "the round re-creates some pigeons"
+                );
+                assert!(
+                    generic.fresh.iter().any(|&f| f) && generic.fresh.iter().any(|&f| !f),
+                    "some pigeons move, some are retained"
+                );
+                assert_eq!(one_round::<5>(5, draws, per_pigeon_best), generic);
+                let one = one_round::<1>(1, draws, per_pigeon_best);
+                assert_eq!(one_round::<0>(1, draws, per_pigeon_best), one);
+            }
         }
     }
 
