@@ -1,7 +1,8 @@
 //! loft-pareto benches: non-dominated sorting (every algorithm, uniform random
 //! and all-non-dominated inputs), crowding distance of large fronts, the
 //! reusable sorter at NSGA-II population sizes, the Pareto sorting order of
-//! small two-objective populations, and archive insertion.
+//! small two-objective populations, and archive insertion (including an
+//! unbounded two-objective archive fed a stream converging to a front).
 //!
 //! `cargo bench --bench pareto -- --warm-up-time 1 --measurement-time 3`
 //! (a filter such as `sort/uniform/m2` restricts the run). Figures are in
@@ -315,9 +316,43 @@ fn archive(c: &mut Criterion) {
     group.finish();
 }
 
+/// `n` two-objective candidates converging to the ZDT1 front
+/// `f2 = g - sqrt(f1 g)`, `g = 1`, the way an optimizer's first fronts do:
+/// `f1` uniform, `g - 1` uniform below a bound that shrinks from 2 to ~0.005
+/// along the stream.
+fn converging_2d(n: usize, seed: u64) -> Vec<f64> {
+    let mut rng = rng_from_seed(seed);
+    let mut data = Vec::with_capacity(2 * n);
+    for i in 0..n {
+        let f1: f64 = rng.random();
+        let bound = 2.0 * (-6.0 * i as f64 / n as f64).exp();
+        let g = 1.0 + bound * rng.random::<f64>();
+        data.extend([f1, g - (f1 * g).sqrt()]);
+    }
+    data
+}
+
+/// An unbounded two-objective archive fed 2,000 candidates converging to a
+/// front (the modified MPIO's archive case: feasible, M = 2, no capacity).
+fn archive_converging(c: &mut Criterion) {
+    let mut group = c.benchmark_group("archive/converging-2d");
+    let n = 2_000;
+    let candidates = converging_2d(n, 11);
+    group.bench_function(BenchmarkId::new("unbounded", n), |b| {
+        b.iter(|| {
+            let mut a = Archive::new(1, 2);
+            for (i, f) in candidates.chunks_exact(2).enumerate() {
+                a.insert(&[i as f64], f, 0.0);
+            }
+            black_box(a.len())
+        })
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = common::short_measurement();
-    targets = sorting, small, crowding, inner_loop, order_small_2d, archive
+    targets = sorting, small, crowding, inner_loop, order_small_2d, archive, archive_converging
 }
 criterion_main!(benches);

@@ -3,6 +3,7 @@
 use crate::crowding::{CrowdingVariant, CrowdingWorkspace};
 use crate::dominance::{compare, Dominance};
 use crate::error::ParetoError;
+use crate::front_index::{Evicted, FrontIndex, Placement};
 use crate::matrix::ObjectiveMatrix;
 
 /// What happened to a candidate offered to an [`Archive`].
@@ -29,10 +30,13 @@ pub enum Insertion {
 ///
 /// Cost of an insertion: O(1) when feasibility decides (feasible beats
 /// infeasible; among infeasible candidates only the smallest violation
-/// survives, so all members share one violation), otherwise one O(M A) scan of
-/// the A members plus an in-place compaction if members are evicted; a
-/// bounded archive adds one crowding computation (O(M A log A)) per overflow,
-/// with reused buffers.
+/// survives, so all members share one violation). Feasible members of two
+/// objectives are also kept in a side index sorted by the first objective,
+/// so a feasible two-objective candidate costs one O(log A) search of the A
+/// members when it is rejected, plus an O(A) move of the index when it is
+/// added (and an in-place compaction of the members it evicts); other
+/// candidates one O(M A) scan plus the compaction. A bounded archive adds one
+/// crowding computation (O(M A log A)) per overflow, with reused buffers.
 ///
 /// ```
 /// use loft_pareto::{Archive, Insertion};
@@ -54,6 +58,10 @@ pub struct Archive {
     decisions: Vec<f64>,
     objective_values: Vec<f64>,
     violations: Vec<f64>,
+    /// For two objectives and feasible members: the members sorted by the
+    /// first objective (empty otherwise; derived from the members, so not
+    /// part of the value).
+    front: FrontIndex,
     /// Buffers for the crowding truncation (not part of the value).
     crowding: CrowdingWorkspace,
     members: Vec<usize>,
@@ -70,6 +78,7 @@ impl Archive {
             decisions: Vec::new(),
             objective_values: Vec::new(),
             violations: Vec::new(),
+            front: FrontIndex::default(),
             crowding: CrowdingWorkspace::default(),
             members: Vec::new(),
             distance: Vec::new(),
@@ -126,6 +135,7 @@ impl Archive {
         self.decisions.clear();
         self.objective_values.clear();
         self.violations.clear();
+        self.front.clear();
     }
 
     /// Decision vector of member `i`.
@@ -167,17 +177,46 @@ impl Archive {
         debug_assert_eq!(f.len(), self.objectives);
         debug_assert!(violation.is_finite() && violation >= 0.0);
         debug_assert!(f.iter().all(|v| v.is_finite()));
+        // The usual case first, with as little as possible before the
+        // search (rejections are the majority): two objectives, a feasible
+        // candidate, feasible members, so the sorted index decides.
+        let outcome = match (f, self.violations.first()) {
+            (&[c1, c2], Some(&member_violation))
+                if self.objectives == 2 && member_violation == 0.0 && violation == 0.0 =>
+            {
+                match self.front.place(c1, c2) {
+                    Placement::Dominated => return Insertion::Dominated,
+                    Placement::Duplicate => return Insertion::Duplicate,
+                    Placement::Dominates { start, end } => {
+                        self.add_feasible_2d(x, c1, c2, violation, start, end)
+                    }
+                }
+            }
+            _ => self.insert_by_class(x, f, violation),
+        };
+        debug_assert!(self.front_is_consistent());
+        outcome
+    }
+
+    /// [`Self::insert`] in every case but the indexed one (two objectives, a
+    /// feasible candidate and feasible members): an empty archive, a
+    /// candidate or members infeasible, or not two objectives.
+    // Out of line, as `add_feasible_2d`: `insert` itself then saves almost
+    // no registers, which rejections (the majority) feel (~5 % of the
+    // archive's instructions in the MPIO paper call).
+    #[inline(never)]
+    fn insert_by_class(&mut self, x: &[f64], f: &[f64], violation: f64) -> Insertion {
         if self.is_empty() {
-            return self.push(x, f, violation);
+            return self.start(x, f, violation);
         }
         // All members share one feasibility class: all feasible, or all
         // infeasible with the same (smallest seen) violation.
         let member_violation = self.violations[0];
         match (member_violation == 0.0, violation == 0.0) {
-            (true, false) => return Insertion::Dominated,
+            (true, false) => Insertion::Dominated,
             (false, true) => {
                 self.clear();
-                return self.push(x, f, violation);
+                self.start(x, f, violation)
             }
             (false, false) => {
                 if violation > member_violation {
@@ -185,58 +224,102 @@ impl Archive {
                 }
                 if violation < member_violation {
                     self.clear();
-                    return self.push(x, f, violation);
+                    return self.start(x, f, violation);
                 }
                 // Same violation: nobody dominates; only duplicates are rejected.
                 if (0..self.len()).any(|i| self.objectives(i) == f) {
                     return Insertion::Duplicate;
                 }
-                return self.push(x, f, violation);
+                self.push(x, f, violation)
             }
-            (true, true) => {}
+            // Both feasible: not two objectives (see `insert`).
+            (true, true) => self.insert_feasible_scan(x, f, violation),
         }
-        // The first member that decides: `Ok` an outcome (the candidate is
-        // dominated or a duplicate), `Err(i)` the first member it dominates.
+    }
+
+    /// Adds a feasible two-objective candidate that no member weakly
+    /// dominates, evicting the members at `start..end` of the sorted index
+    /// (those it dominates). The same outcome and the same member rows as
+    /// [`Self::insert_feasible_scan`]: members are mutually non-dominated, so
+    /// either one weakly dominates the candidate (at most one can equal it)
+    /// or none does and it evicts exactly the members it dominates.
+    #[inline(never)]
+    fn add_feasible_2d(
+        &mut self,
+        x: &[f64],
+        c1: f64,
+        c2: f64,
+        violation: f64,
+        start: usize,
+        end: usize,
+    ) -> Insertion {
+        // `violation` is `0.0` or `-0.0`: stored as given, as by the scan.
+        let (d, len) = (self.dimension, self.len());
+        match self.front.replace_dominated(start, end, c1, c2) {
+            Evicted::None => self.push(x, &[c1, c2], violation),
+            Evicted::One(slot) => {
+                // Removing row `slot` and appending the candidate in one
+                // move; the length is unchanged, so no truncation either.
+                let last = len - 1;
+                self.decisions.copy_within((slot + 1) * d.., slot * d);
+                self.decisions[last * d..].copy_from_slice(x);
+                self.objective_values
+                    .copy_within((slot + 1) * 2.., slot * 2);
+                self.objective_values[last * 2..].copy_from_slice(&[c1, c2]);
+                self.violations.copy_within(slot + 1.., slot);
+                self.violations[last] = violation;
+                Insertion::Added
+            }
+            Evicted::Many(slots) => {
+                remove_rows(&mut self.decisions, d, len, slots);
+                remove_rows(&mut self.objective_values, 2, len, slots);
+                remove_rows(&mut self.violations, 1, len, slots);
+                self.push(x, &[c1, c2], violation)
+            }
+        }
+    }
+
+    /// Feasible candidate and members, any number of objectives: one scan.
+    fn insert_feasible_scan(&mut self, x: &[f64], f: &[f64], violation: f64) -> Insertion {
+        // The first member comparable with the candidate decides: it is
+        // dominated or a duplicate, or member `i` is the first it dominates.
         // Members are mutually non-dominated, so no later member can dominate
         // or equal a candidate that dominates member `i`.
-        let decide = |i: usize, dominance: Dominance| match dominance {
-            Dominance::Dominates => Some(Ok(Insertion::Dominated)),
-            Dominance::Equal => Some(Ok(Insertion::Duplicate)),
-            Dominance::Dominated => Some(Err(i)),
-            Dominance::Incomparable => None,
-        };
-        let mut verdict = None;
-        if let ([c0, c1], 2) = (f, self.objectives) {
-            // Two objectives: find the first member comparable with the
-            // candidate (one weakly dominates the other: exactly the members
-            // `compare` does not call incomparable) with non-short-circuit
-            // comparisons, so the scan has no data-dependent branch but its
-            // exit; then classify that member.
-            let (c0, c1) = (*c0, *c1);
-            let comparable = |row: &[f64]| {
-                let (m0, m1) = (row[0], row[1]);
-                ((m0 <= c0) & (m1 <= c1)) | ((c0 <= m0) & (c1 <= m1))
-            };
-            if let Some(i) = self.objective_values.chunks_exact(2).position(comparable) {
-                verdict = decide(i, compare(self.objectives(i), &[c0, c1]));
-            }
-        } else {
-            for i in 0..self.len() {
-                verdict = decide(i, compare(self.objectives(i), f));
-                if verdict.is_some() {
+        let mut first_evicted = None;
+        for i in 0..self.len() {
+            match compare(self.objectives(i), f) {
+                Dominance::Dominates => return Insertion::Dominated,
+                Dominance::Equal => return Insertion::Duplicate,
+                Dominance::Dominated => {
+                    first_evicted = Some(i);
                     break;
                 }
+                Dominance::Incomparable => {}
             }
         }
-        let first_evicted = match verdict {
-            Some(Ok(outcome)) => return outcome,
-            Some(Err(first)) => Some(first),
-            None => None,
-        };
         if let Some(first) = first_evicted {
             self.evict_dominated_from(first, f);
         }
         self.push(x, f, violation)
+    }
+
+    /// The first member of an empty archive (also after [`Self::clear`]).
+    fn start(&mut self, x: &[f64], f: &[f64], violation: f64) -> Insertion {
+        debug_assert!(self.is_empty());
+        if let (&[f1, f2], 2, true) = (f, self.objectives, violation == 0.0) {
+            self.front.start(f1, f2);
+        }
+        self.push(x, f, violation)
+    }
+
+    /// Whether the sorted index is that of the members: for two objectives
+    /// and feasible members, empty otherwise.
+    fn front_is_consistent(&self) -> bool {
+        if self.objectives == 2 && self.violations.first() == Some(&0.0) {
+            self.front.matches(&self.objective_values)
+        } else {
+            self.front.is_empty()
+        }
     }
 
     /// [`Self::insert`] with the input checked.
@@ -336,6 +419,11 @@ impl Archive {
         Ok(added)
     }
 
+    /// Appends a member (the index, if any, already has it); a bounded
+    /// archive that overflows then drops its most crowded member.
+    // Inlined (into `add_feasible_2d` above all): ~6 % of the archive's
+    // instructions in the MPIO paper call.
+    #[inline(always)]
     fn push(&mut self, x: &[f64], f: &[f64], violation: f64) -> Insertion {
         self.decisions.extend_from_slice(x);
         self.objective_values.extend_from_slice(f);
@@ -355,16 +443,8 @@ impl Archive {
     fn evict_dominated_from(&mut self, first: usize, f: &[f64]) {
         let (d, m) = (self.dimension, self.objectives);
         let len = self.len();
-        let evicted = |archive: &Self, i: usize| match (f, m) {
-            ([c0, c1], 2) => {
-                let (m0, m1) = (
-                    archive.objective_values[2 * i],
-                    archive.objective_values[2 * i + 1],
-                );
-                (*c0 <= m0) & (*c1 <= m1) & ((*c0 < m0) | (*c1 < m1))
-            }
-            _ => compare(archive.objectives(i), f) == Dominance::Dominated,
-        };
+        let evicted =
+            |archive: &Self, i: usize| compare(archive.objectives(i), f) == Dominance::Dominated;
         let mut kept = first;
         let mut i = first + 1;
         while i < len {
@@ -388,6 +468,9 @@ impl Archive {
     }
 
     fn remove(&mut self, i: usize) {
+        if !self.front.is_empty() {
+            self.front.remove_slot(i);
+        }
         self.decisions
             .drain(i * self.dimension..(i + 1) * self.dimension);
         self.objective_values
@@ -447,4 +530,20 @@ impl std::fmt::Debug for Archive {
             .field("violations", &self.violations)
             .finish()
     }
+}
+
+/// Removes the rows `removed` (ascending, distinct, below `len`) from the
+/// `len` rows of `width` values each in the row-major `rows`, keeping the
+/// order of the others: one `copy_within` per run of kept rows.
+pub(crate) fn remove_rows<T: Copy>(rows: &mut Vec<T>, width: usize, len: usize, removed: &[usize]) {
+    let Some(&first) = removed.first() else {
+        return;
+    };
+    let mut kept = first;
+    for (k, &gap) in removed.iter().enumerate() {
+        let run_end = removed.get(k + 1).copied().unwrap_or(len);
+        rows.copy_within((gap + 1) * width..run_end * width, kept * width);
+        kept += run_end - gap - 1;
+    }
+    rows.truncate(kept * width);
 }

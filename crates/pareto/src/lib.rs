@@ -15,7 +15,8 @@
 //!   ([`pareto_order`]: front ascending, crowding descending, index ascending);
 //! * [`ParetoSorter`], a reusable workspace doing all of the above without
 //!   allocating in an optimizer's inner loop;
-//! * a non-dominated [`Archive`] (optionally bounded, crowding truncation).
+//! * a non-dominated [`Archive`] (optionally bounded, crowding truncation;
+//!   for two objectives a sorted index makes a rejection one binary search).
 //!
 //! ## Algorithms
 //! Every [`SortAlgorithm`] gives the same fronts (property-tested against
@@ -71,6 +72,7 @@ mod archive;
 mod crowding;
 mod dominance;
 mod error;
+mod front_index;
 mod fronts;
 mod keys;
 mod matrix;
