@@ -340,12 +340,20 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
         // so their rows go now (the state of pigeon `i` moves to row
         // `kept(i)`, whole runs of rows at a time), and X^{Nc} is built
         // directly in its compacted rows; X^{Nc-1} (`positions`) stays
-        // whole for the followers' view.
+        // whole for the followers' view. Every updated pigeon writes its
+        // whole row of X^{Nc} (a follower from a copy of its X^{Nc-1}), so
+        // X^{Nc-1} is copied into the rows only when the budget stops the
+        // round early: the pigeons left over keep their positions.
         let survivors = n - p.reduction;
         doomed.clear();
         doomed.extend_from_slice(&ranking.order()[survivors..n]);
         doomed.sort_unstable();
-        copy_surviving_rows(&positions[..n * d], next_positions, d, n, doomed);
+        let evaluations_allowed = budget
+            .remaining_evaluations(evaluator.counts())
+            .unwrap_or(u64::MAX);
+        if evaluations_allowed < survivors as u64 {
+            copy_surviving_rows(&positions[..n * d], next_positions, d, n, doomed);
+        }
         delete_rows(velocities, d, n, doomed);
         delete_rows(objectives, m, n, doomed);
         delete_rows(violations, 1, n, doomed);
@@ -363,9 +371,7 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
             landmark,
             archive_decisions: archive.decision_matrix(),
             global_best,
-            evaluations_allowed: budget
-                .remaining_evaluations(evaluator.counts())
-                .unwrap_or(u64::MAX),
+            evaluations_allowed,
         };
         let rows = Rows {
             positions: &mut next_positions[..survivors * d],
@@ -453,9 +459,10 @@ struct Round<'a> {
 }
 
 /// The surviving pigeons' state, compacted: row `k` belongs to the `k`-th
-/// surviving pigeon in index order. On entry it holds `X^{Nc-1}` and the
-/// pigeons' velocities, objectives, violations and archive flags; each
-/// update rewrites its row.
+/// surviving pigeon in index order. On entry it holds the pigeons'
+/// velocities, objectives, violations and archive flags, and the positions
+/// `X^{Nc-1}` if the budget stops the round early (otherwise the positions
+/// are unset); each update rewrites its row.
 struct Rows<'a> {
     positions: &'a mut [f64],
     velocities: &'a mut [f64],
@@ -572,6 +579,8 @@ fn fly_round<H: Hierarchy + ?Sized, const D: usize>(
                 advance_position(previous, velocity, bounds, next);
             }
         } else {
+            // A follower learns some coordinates and keeps the others.
+            copy_row(next, previous);
             follow(hierarchy, &follower_view, rank, next, rng);
         }
         // Step 5 (seed §5 Step 7): evaluate, re-create, greedy retention.

@@ -109,6 +109,36 @@ fn an_evaluation_cap_stops_mid_round_exactly_at_the_cap() {
     // The round in which the budget ran out still deletes its N_d worst.
     assert_eq!(out.population.len(), 54);
     assert_eq!(views.snapshots.len(), 3);
+    // Only the first 150 - 114 = 36 survivors (in index order) were updated;
+    // the other 18 keep their state of round 2. The survivors are round 2's
+    // pigeons without the two worst of its Pareto sorting scheme.
+    let before = &views.snapshots[1];
+    let order = loft_pareto::pareto_order(
+        loft_pareto::ObjectiveMatrix::new(&before.objective_values, 2).unwrap(),
+        None,
+    )
+    .unwrap();
+    let survivors: Vec<usize> = (0..56).filter(|i| !order.order[54..].contains(i)).collect();
+    let row = |v: &[f64], i: usize, w: usize| v[i * w..(i + 1) * w].to_vec();
+    let after = &out.population;
+    for (k, &i) in survivors.iter().enumerate().skip(36) {
+        assert_eq!(
+            after.decision(k),
+            &row(&before.decisions, i, 5)[..],
+            "row {k}"
+        );
+        assert_eq!(
+            after.objectives(k),
+            &row(&before.objective_values, i, 2)[..]
+        );
+    }
+    // The updated ones moved (greedy retention keeps an old state rarely).
+    let moved = survivors[..36]
+        .iter()
+        .enumerate()
+        .filter(|&(k, &i)| after.decision(k) != &row(&before.decisions, i, 5)[..])
+        .count();
+    assert!(moved >= 30, "{moved} of 36 updated pigeons moved");
 }
 
 #[test]
