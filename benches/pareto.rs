@@ -19,7 +19,7 @@ use criterion::{
 use loft_core::rng_from_seed;
 use loft_pareto::{
     crowding_distance, pareto_order, try_non_dominated_sort, Archive, CrowdingVariant, Fronts,
-    ObjectiveMatrix, ParetoOrder, ParetoSorter, SortAlgorithm,
+    ObjectiveMatrix, ParetoOrder, ParetoRanking, ParetoSorter, SortAlgorithm,
 };
 use rand::Rng;
 
@@ -248,6 +248,10 @@ fn near_convex_front(n: usize, seed: u64) -> Vec<f64> {
 /// one after the other. `small` is `Auto` (the fused small path), `general`
 /// the same call through `Sweep2d` (key preparation, the O(N log N) sweep,
 /// per-front crowding sorts): the baseline measured in the same run.
+/// `ranking` is `ranking_into` with `Auto` (the fused path without the
+/// front lists and crowding vector: what the MPIO variants call). Sixteen
+/// populations repeated are few enough for the branch predictor to learn
+/// their branches, unlike an optimizer's (see `order_small_2d_varied`).
 fn order_small_2d(c: &mut Criterion) {
     let mut group = c.benchmark_group("pareto/order-small-2d");
     let cases: [(&str, usize); 4] = [
@@ -263,24 +267,61 @@ fn order_small_2d(c: &mut Criterion) {
                 _ => near_convex_front(n, 400 + s),
             })
             .collect();
-        for (name, algorithm) in [
-            ("small", SortAlgorithm::Auto),
-            ("general", SortAlgorithm::Sweep2d),
-        ] {
-            let mut sorter = ParetoSorter::with_algorithm(algorithm);
-            let mut order = ParetoOrder::default();
-            group.bench_function(BenchmarkId::new(format!("{case}/{name}"), n), |b| {
-                b.iter(|| {
-                    for data in &populations {
-                        let view = ObjectiveMatrix::new(data, 2).expect("finite");
-                        sorter.order_into(view, None, &mut order).expect("valid");
-                        black_box(order.order[0]);
-                    }
-                })
-            });
-        }
+        order_variants(&mut group, case, n, &populations);
     }
     group.finish();
+}
+
+/// [`order_small_2d`]'s uniform case of 40 points over 1,000 different
+/// populations per iteration: too many for the branch predictor to learn,
+/// as in an optimizer whose population changes every round (fewer samples,
+/// each iteration takes about a millisecond).
+fn order_small_2d_varied(c: &mut Criterion) {
+    let mut group = c.benchmark_group("pareto/order-small-2d-varied");
+    group.sample_size(20);
+    let n = 40;
+    let populations: Vec<Vec<f64>> = (0..1000).map(|s| uniform(n, 2, 10_000 + s)).collect();
+    order_variants(&mut group, "uniform", n, &populations);
+    group.finish();
+}
+
+/// The `small`, `general` and `ranking` benchmarks of [`order_small_2d`]
+/// over `populations` (of `n` points each), named `{case}/{variant}/{n}`.
+fn order_variants(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    case: &str,
+    n: usize,
+    populations: &[Vec<f64>],
+) {
+    for (name, algorithm) in [
+        ("small", SortAlgorithm::Auto),
+        ("general", SortAlgorithm::Sweep2d),
+    ] {
+        let mut sorter = ParetoSorter::with_algorithm(algorithm);
+        let mut order = ParetoOrder::default();
+        group.bench_function(BenchmarkId::new(format!("{case}/{name}"), n), |b| {
+            b.iter(|| {
+                for data in populations {
+                    let view = ObjectiveMatrix::new(data, 2).expect("finite");
+                    sorter.order_into(view, None, &mut order).expect("valid");
+                    black_box(order.order[0]);
+                }
+            })
+        });
+    }
+    let mut sorter = ParetoSorter::new();
+    let mut ranking = ParetoRanking::default();
+    group.bench_function(BenchmarkId::new(format!("{case}/ranking"), n), |b| {
+        b.iter(|| {
+            for data in populations {
+                let view = ObjectiveMatrix::new(data, 2).expect("finite");
+                sorter
+                    .ranking_into(view, None, &mut ranking)
+                    .expect("valid");
+                black_box(ranking.order[0]);
+            }
+        })
+    });
 }
 
 /// Archive insertion: 780 candidates (the modified MPIO's budget) of two and
@@ -353,6 +394,6 @@ fn archive_converging(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = common::short_measurement();
-    targets = sorting, small, crowding, inner_loop, order_small_2d, archive, archive_converging
+    targets = sorting, small, crowding, inner_loop, order_small_2d, order_small_2d_varied, archive, archive_converging
 }
 criterion_main!(benches);

@@ -2,15 +2,17 @@
 //! are reused from round to round.
 
 use loft_core::{EvaluationError, Problem};
-use loft_pareto::{ObjectiveMatrix, ParetoError, ParetoOrder, ParetoSorter};
+use loft_pareto::{ObjectiveMatrix, ParetoError, ParetoRanking, ParetoSorter};
 
 /// Ranks `N_0^i` (1-based), the rank order and the first front `S1` of the
 /// current population, recomputed by [`Ranking::sort`] without allocating
-/// once the buffers have grown to the population's size.
+/// once the buffers have grown to the population's size. Only these three
+/// are computed ([`ParetoSorter::ranking_into`]: no other fronts' lists, no
+/// crowding vector), with the values `ParetoSorter::order_into` gives them.
 #[derive(Debug, Clone, Default)]
 pub struct Ranking {
     sorter: ParetoSorter,
-    order: ParetoOrder,
+    order: ParetoRanking,
 }
 
 impl Ranking {
@@ -36,7 +38,7 @@ impl Ranking {
         };
         let matrix = ObjectiveMatrix::new(objectives, problem.objectives()).map_err(to_error)?;
         self.sorter
-            .order_into(matrix, constrained.then_some(violations), &mut self.order)
+            .ranking_into(matrix, constrained.then_some(violations), &mut self.order)
             .map_err(to_error)
     }
 
@@ -52,6 +54,6 @@ impl Ranking {
 
     /// The first front `S1`, ascending pigeon indices.
     pub fn first_front(&self) -> &[usize] {
-        self.order.fronts.first()
+        &self.order.first_front
     }
 }

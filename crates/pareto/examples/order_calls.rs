@@ -1,22 +1,20 @@
-//! `ParetoSorter::order_into` (or `sort_into`) on 1,000 different small
-//! two-objective populations, for instruction counts (`valgrind
-//! --tool=callgrind`, then `callgrind_annotate --inclusive=yes` and the
-//! `order_into` / `sort_into` line divided by 1,000) and wall-clock time per
-//! call (printed; inputs change from call to call, so unlike a criterion
-//! loop over a few inputs the branch predictor cannot learn them). The
-//! criterion group `pareto/order-small-2d` in `benches/pareto.rs` is the
-//! reference wall-clock measurement.
+//! `ParetoSorter::order_into` (or `ranking_into`, `sort_into`) on 1,000
+//! different small two-objective populations, for instruction counts
+//! (`valgrind --tool=callgrind`, then `callgrind_annotate --inclusive=yes`
+//! and the `order_into` / `ranking_into` / `sort_into` line divided by the
+//! number of calls) and wall-clock time per call (printed; inputs change from
+//! call to call, so unlike a criterion loop over a few inputs the branch
+//! predictor cannot learn them: with `populations` = 16, as in the criterion
+//! group `pareto/order-small-2d` of `benches/pareto.rs`, it largely does).
 //!
-//! `cargo run --release -p loft-pareto --example order_calls -- <order|sort> <uniform|convex> <points> [repetitions]`
+//! `cargo run --release -p loft-pareto --example order_calls -- <order|ranking|sort> <uniform|convex> <points> [repetitions] [populations]`
 //!
 //! *uniform*: points uniform in `[0, 1]^2`; *convex*: points near the convex
 //! front `f2 = 1 - sqrt(f1)` (each objective shifted by up to 0.05), a
 //! converging population with few, large fronts. Population `i` uses seed `i`.
 
-use loft_pareto::{Fronts, ObjectiveMatrix, ParetoOrder, ParetoSorter};
+use loft_pareto::{Fronts, ObjectiveMatrix, ParetoOrder, ParetoRanking, ParetoSorter};
 use rand::Rng;
-
-const POPULATIONS: u64 = 1000;
 
 fn population(kind: &str, n: usize, seed: u64) -> Vec<f64> {
     let mut rng = loft_core::rng_from_seed(seed);
@@ -41,10 +39,12 @@ fn main() {
         .next()
         .map_or(40, |s| s.parse().expect("a point count"));
     let repetitions: u32 = args.next().map_or(1, |s| s.parse().expect("a count"));
-    let populations: Vec<Vec<f64>> = (0..POPULATIONS).map(|s| population(&kind, n, s)).collect();
+    let count: u64 = args.next().map_or(1000, |s| s.parse().expect("a count"));
+    let populations: Vec<Vec<f64>> = (0..count).map(|s| population(&kind, n, s)).collect();
     let mut sorter = ParetoSorter::new();
     let mut order = ParetoOrder::default();
     let mut fronts = Fronts::default();
+    let mut ranking = ParetoRanking::default();
     // A checksum of the results, so that nothing is optimised away and two
     // builds can be compared.
     let mut checksum = 0usize;
@@ -55,13 +55,18 @@ fn main() {
             if mode == "sort" {
                 sorter.sort_into(view, None, &mut fronts).expect("valid");
                 checksum = checksum.wrapping_mul(31).wrapping_add(fronts.len());
+            } else if mode == "ranking" {
+                sorter
+                    .ranking_into(view, None, &mut ranking)
+                    .expect("valid");
+                checksum = checksum.wrapping_mul(31).wrapping_add(ranking.order[0]);
             } else {
                 sorter.order_into(view, None, &mut order).expect("valid");
                 checksum = checksum.wrapping_mul(31).wrapping_add(order.order[0]);
             }
         }
     }
-    let calls = f64::from(repetitions) * POPULATIONS as f64;
+    let calls = f64::from(repetitions) * count as f64;
     println!(
         "{mode} {kind} {n}: {:.0} ns per call, checksum {checksum:x}",
         start.elapsed().as_nanos() as f64 / calls

@@ -30,8 +30,9 @@
 //!
 //! ## In an optimizer's inner loop
 //! A [`ParetoSorter`] keeps its buffers between calls; `sort_into`,
-//! `crowding_into` and `order_into` refill caller-owned [`Fronts`], `Vec<f64>`
-//! and [`ParetoOrder`] without allocating once the buffers have grown:
+//! `crowding_into`, `order_into` and `ranking_into` refill caller-owned
+//! [`Fronts`], `Vec<f64>`, [`ParetoOrder`] and [`ParetoRanking`] (the order,
+//! ranks and first front only) without allocating once the buffers have grown:
 //!
 //! ```
 //! use loft_pareto::{ObjectiveMatrix, ParetoOrder, ParetoSorter};
@@ -87,7 +88,7 @@ pub use dominance::{compare, constrained_compare, constrained_dominates, dominat
 pub use error::ParetoError;
 pub use fronts::Fronts;
 pub use matrix::ObjectiveMatrix;
-pub use order::{pareto_order, ParetoOrder};
+pub use order::{pareto_order, ParetoOrder, ParetoRanking};
 pub use sort::{
     constrained_non_dominated_sort, non_dominated_sort, try_non_dominated_sort, SortAlgorithm,
 };

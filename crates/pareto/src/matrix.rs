@@ -38,8 +38,8 @@ impl<'a> ObjectiveMatrix<'a> {
                 objectives,
             });
         }
-        // A branch-free pass first (it vectorises); the position only on failure.
-        if !data.iter().fold(true, |finite, v| finite & v.is_finite()) {
+        // A branch-free pass first; the position only on failure.
+        if !all_finite(data) {
             if let Some(pos) = data.iter().position(|v| !v.is_finite()) {
                 return Err(ParetoError::NonFinite {
                     row: pos / objectives,
@@ -84,6 +84,21 @@ impl<'a> ObjectiveMatrix<'a> {
     }
 }
 
+/// Whether every value of `data` is finite, by integer arithmetic that
+/// vectorises (unlike `f64::is_finite` in a fold): without its sign, a
+/// value is finite if and only if its bits are below those of `+inf`, so
+/// adding `2^52` (the lowest exponent bit) to them sets the top bit exactly
+/// for the infinities and NaNs.
+#[inline]
+fn all_finite(data: &[f64]) -> bool {
+    const MAGNITUDE: u64 = !(1 << 63);
+    const LOWEST_EXPONENT_BIT: u64 = 1 << 52;
+    let tops = data.iter().fold(0u64, |tops, v| {
+        tops | ((v.to_bits() & MAGNITUDE) + LOWEST_EXPONENT_BIT)
+    });
+    tops >> 63 == 0
+}
+
 /// Checks a violation vector against `points` points.
 pub(crate) fn check_violations(violations: &[f64], points: usize) -> Result<(), ParetoError> {
     if violations.len() != points {
@@ -102,4 +117,45 @@ pub(crate) fn check_violations(violations: &[f64], points: usize) -> Result<(), 
         });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_finite_rejects_exactly_the_infinities_and_nans() {
+        let finite = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            f64::from_bits(1),
+            f64::from_bits((1 << 63) | 1),
+        ];
+        assert!(all_finite(&finite));
+        assert!(all_finite(&[]));
+        let not_finite = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001),
+            f64::from_bits(u64::MAX),
+        ];
+        for bad in not_finite {
+            for at in 0..finite.len() {
+                let mut data = finite.to_vec();
+                data.insert(at, bad);
+                assert!(!all_finite(&data), "{bad:?} at {at}");
+            }
+        }
+        for v in finite.iter().chain(&not_finite) {
+            assert_eq!(all_finite(&[*v]), v.is_finite(), "{v:?}");
+        }
+    }
 }

@@ -22,6 +22,36 @@ pub struct ParetoOrder {
     pub rank: Vec<usize>,
 }
 
+/// The parts of a [`ParetoOrder`] an optimizer's selection reads: the total
+/// order, the rank of every point and the first front; without the other
+/// fronts' lists and the crowding distances, which cost a sizeable part of
+/// [`ParetoSorter::order_into`] at population sizes.
+///
+/// `Default` is the empty ranking, to be filled by
+/// [`ParetoSorter::ranking_into`] (which reuses the vectors). Each field
+/// equals the [`ParetoOrder`] field of the same inputs.
+///
+/// ```
+/// use loft_pareto::{ObjectiveMatrix, ParetoRanking, ParetoSorter};
+/// let data = [0.0, 1.0,  0.5, 0.5,  1.0, 0.0,  1.0, 1.0];
+/// let mut ranking = ParetoRanking::default();
+/// ParetoSorter::new().ranking_into(ObjectiveMatrix::new(&data, 2)?, None, &mut ranking)?;
+/// assert_eq!(ranking.order, vec![0, 2, 1, 3]);
+/// assert_eq!(ranking.rank, vec![1, 3, 2, 4]);
+/// assert_eq!(ranking.first_front, vec![0, 1, 2]);
+/// # Ok::<(), loft_pareto::ParetoError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct ParetoRanking {
+    /// Point indices, best first ([`ParetoOrder::order`]).
+    pub order: Vec<usize>,
+    /// Rank of every point in `order`, 1-based ([`ParetoOrder::rank`]).
+    pub rank: Vec<usize>,
+    /// The first front, ascending point indices
+    /// ([`Fronts::first`] of [`ParetoOrder::fronts`]; empty for no points).
+    pub first_front: Vec<usize>,
+}
+
 /// Ranks every point by the Pareto sorting scheme (spec §3.2, \[A10\]): fronts
 /// by [`SortAlgorithm::Auto`](crate::SortAlgorithm::Auto), paper crowding
 /// distance within each front. With `violations`, the fronts are those of

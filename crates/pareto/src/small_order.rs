@@ -1,6 +1,6 @@
 //! The Pareto sorting scheme for small two-objective inputs (at most
 //! [`SMALL_2D_MAX`] points) straight from the small sweep: each front is
-//! walked through the sweep's links, in sorted order, for its crowding
+//! walked through the sweep's positions, in sorted order, for its crowding
 //! distances, and its points are put in order (the two `+inf` extremes by
 //! point, then the finite distances descending, ties by point, by a bucket
 //! pass and insertion sort); no front is sorted by objectives again. The
@@ -147,27 +147,38 @@ impl SmallOrder {
     }
 
     /// Crowding distances and order of the feasible fronts of the last
-    /// small sweep (`sweep`, two objectives): writes `crowding[p]` for every
-    /// ranked point and puts the fronts' points in order (front ascending,
+    /// small sweep (`sweep`, two objectives): with `CROWDING`, writes
+    /// `crowding[p]` for every ranked point (without, `crowding` is not
+    /// touched); puts the fronts' points in order (front ascending,
     /// crowding descending, point ascending).
-    pub(crate) fn order_feasible(&mut self, sweep: &Buffers, crowding: &mut [f64]) {
+    pub(crate) fn order_feasible<const CROWDING: bool>(
+        &mut self,
+        sweep: &Buffers,
+        crowding: &mut [f64],
+    ) {
         let b = self.buffers();
         let sorted = sweep.sorted();
         let at = |position: u8| &sorted[usize::from(position) & MASK];
         for k in 0..sweep.fronts {
             let k = k & MASK;
-            let (head, tail) = (sweep.head[k], sweep.tail[k]);
+            let positions = sweep.front(k);
+            // (Fronts are never empty.)
+            let Some((&head, &tail)) = positions.first().zip(positions.last()) else {
+                continue;
+            };
             let (first, last) = (at(head), at(tail));
             // The first and last points are extremes of both objectives
             // (`+inf`, in point order); the only ones of a front of one or two.
-            crowding[first.index] = f64::INFINITY;
-            crowding[last.index] = f64::INFINITY;
+            if CROWDING {
+                crowding[first.index] = f64::INFINITY;
+                crowding[last.index] = f64::INFINITY;
+            }
             let (low, high) = if first.index < last.index {
                 (first.index, last.index)
             } else {
                 (last.index, first.index)
             };
-            let l = usize::from(sweep.sizes[k]);
+            let l = positions.len();
             if l == 1 {
                 b.put(low);
                 continue;
@@ -176,7 +187,7 @@ impl SmallOrder {
             let range2 = first.f2 - last.f2;
             let distinct = sweep.duplicate_fronts & (1 << k) == 0;
             if !(l == 2 || (distinct && range1.is_finite() && range2.is_finite())) {
-                b.general_front(sweep, k, crowding);
+                b.general_front::<CROWDING>(sweep, k, crowding);
                 continue;
             }
             b.put(low);
@@ -186,11 +197,12 @@ impl SmallOrder {
             // order are its neighbours in the first's, swapped, and its
             // distance is finite, in `[0, 2]`.
             let interior = l - 2;
-            let (mut before, mut current) = (first, sweep.next[usize::from(head) & MASK]);
             let (mut lowest, mut highest) = (f64::INFINITY, f64::NEG_INFINITY);
-            for slot in &mut b.finite[..interior] {
-                let following = sweep.next[usize::from(current) & MASK];
-                let (p, q) = (at(current), at(following));
+            // Each interior point's neighbours in the front's (first
+            // objective's) order, carried from one point to the next.
+            let (mut before, mut p) = (first, at(positions[1]));
+            for (slot, &following) in b.finite[..interior].iter_mut().zip(&positions[2..]) {
+                let q = at(following);
                 let mut d = 0.0;
                 if range1 > 0.0 {
                     d += (q.f1 - before.f1) / range1;
@@ -198,14 +210,16 @@ impl SmallOrder {
                 if range2 > 0.0 {
                     d += (before.f2 - q.f2) / range2;
                 }
-                crowding[p.index] = d;
+                if CROWDING {
+                    crowding[p.index] = d;
+                }
                 *slot = Crowded {
                     crowding: d,
                     index: p.index,
                 };
                 lowest = if -d < lowest { -d } else { lowest };
                 highest = if -d > highest { -d } else { highest };
-                (before, current) = (p, following);
+                (before, p) = (p, q);
             }
             b.sort_finite(interior, (lowest, highest));
         }
@@ -327,14 +341,16 @@ impl OrderBuffers {
     /// distances may be NaN): the general accumulation over the first
     /// objective's order (the sweep's) and the second's (groups of
     /// duplicates reversed, each ascending by point).
-    fn general_front(&mut self, sweep: &Buffers, k: usize, crowding: &mut [f64]) {
+    fn general_front<const CROWDING: bool>(
+        &mut self,
+        sweep: &Buffers,
+        k: usize,
+        crowding: &mut [f64],
+    ) {
         let sorted = sweep.sorted();
-        let l = usize::from(sweep.sizes[k]);
-        let mut position = sweep.head[k];
-        for slot in &mut self.positions[..l] {
-            *slot = position;
-            position = sweep.next[usize::from(position) & MASK];
-        }
+        let front = sweep.front(k);
+        let l = front.len();
+        self.positions[..l].copy_from_slice(front);
         let positions = &self.positions;
         let s = |j: usize| &sorted[usize::from(positions[j & MASK]) & MASK];
         let acc = &mut self.acc[..l];
@@ -375,7 +391,9 @@ impl OrderBuffers {
         for j in 0..l {
             let point = sorted[usize::from(self.positions[j & MASK]) & MASK].index;
             let d = self.acc[j & MASK];
-            crowding[point] = d;
+            if CROWDING {
+                crowding[point] = d;
+            }
             self.push(point, d);
         }
         self.emit();

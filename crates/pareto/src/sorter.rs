@@ -5,7 +5,7 @@ use crate::error::ParetoError;
 use crate::fronts::Fronts;
 use crate::keys::{insertion_sort, key, lexicographic_order, sort_pairs, SortBuffers};
 use crate::matrix::{check_violations, ObjectiveMatrix};
-use crate::order::ParetoOrder;
+use crate::order::{ParetoOrder, ParetoRanking};
 use crate::small_order::SmallOrder;
 use crate::sort::ndt::NdtWorkspace;
 use crate::sort::small2d::{Small2d, SMALL_2D_MAX};
@@ -81,6 +81,10 @@ pub struct ParetoSorter {
     order_pairs: Vec<(u64, usize)>,
     /// One infeasible front's distances, for the fused ordering.
     front_distance: Vec<f64>,
+    /// One infeasible front's points, for [`Self::ranking_into`].
+    front_points: Vec<usize>,
+    /// [`Self::ranking_into`]'s full order, where it has no lean path.
+    full_order: ParetoOrder,
 }
 
 impl ParetoSorter {
@@ -196,7 +200,7 @@ impl ParetoSorter {
         self.infeasible.clear();
         let feasible_fronts = self
             .small
-            .rank(objectives, violations, &mut self.infeasible);
+            .rank::<true>(objectives, violations, &mut self.infeasible);
         let b = self.small.buffers();
         let mut count = feasible_fronts;
         if !self.infeasible.is_empty() {
@@ -323,7 +327,7 @@ impl ParetoSorter {
         out.crowding.resize(n, 0.0);
         self.small_order.start();
         self.small_order
-            .order_feasible(self.small.buffers(), &mut out.crowding);
+            .order_feasible::<true>(self.small.buffers(), &mut out.crowding);
         // Infeasible fronts: the general crowding (their points are not
         // sorted by objectives).
         for front in &out.fronts.fronts()[feasible_fronts..] {
@@ -340,6 +344,100 @@ impl ParetoSorter {
         }
         self.small_order.finish(&mut out.order, &mut out.rank);
         debug_assert_eq!(out.order.len(), n);
+    }
+
+    /// The order, ranks and first front of [`Self::order_into`] into `out`
+    /// (reusing its vectors), equal to the [`ParetoOrder`] fields of the
+    /// same call; what the MPIO variants read of the scheme each round. For
+    /// two objectives and at most 64 points (with [`SortAlgorithm::Auto`]
+    /// or [`SortAlgorithm::SmallSweep2d`]) the fused pass of `order_into`
+    /// without what only a [`ParetoOrder`] holds: no front lists but the
+    /// first, no crowding vector. Otherwise `order_into` into the sorter's
+    /// own [`ParetoOrder`].
+    ///
+    /// # Errors
+    /// As [`Self::sort_into`].
+    pub fn ranking_into(
+        &mut self,
+        objectives: ObjectiveMatrix<'_>,
+        violations: Option<&[f64]>,
+        out: &mut ParetoRanking,
+    ) -> Result<(), ParetoError> {
+        let (n, m) = (objectives.len(), objectives.objectives());
+        if m == 2
+            && n <= SMALL_2D_MAX
+            && self.algorithm.resolve(m, n) == SortAlgorithm::SmallSweep2d
+        {
+            if let Some(cv) = violations {
+                check_violations(cv, n)?;
+            }
+            self.ranking_small_2d(objectives, violations, out);
+            return Ok(());
+        }
+        // The caller's order and rank vectors go through the full order (no copy).
+        let mut full = std::mem::take(&mut self.full_order);
+        std::mem::swap(&mut full.order, &mut out.order);
+        std::mem::swap(&mut full.rank, &mut out.rank);
+        let result = self.order_into(objectives, violations, &mut full);
+        std::mem::swap(&mut full.order, &mut out.order);
+        std::mem::swap(&mut full.rank, &mut out.rank);
+        out.first_front.clear();
+        if result.is_ok() {
+            out.first_front.extend_from_slice(full.fronts.first());
+        }
+        self.full_order = full;
+        result
+    }
+
+    /// [`Self::ranking_into`] for two objectives with the small sweep
+    /// (violations checked): [`Self::order_small_2d`] without the front
+    /// lists (the sweep's positions only; the first front gathered from them)
+    /// and without writing crowding distances out. The infeasible fronts
+    /// are the runs of equal violation of the sorted `(violation, point)`
+    /// pairs, each ascending by point as in the front lists.
+    fn ranking_small_2d(
+        &mut self,
+        objectives: ObjectiveMatrix<'_>,
+        violations: Option<&[f64]>,
+        out: &mut ParetoRanking,
+    ) {
+        self.infeasible.clear();
+        let feasible_fronts =
+            self.small
+                .rank::<false>(objectives, violations, &mut self.infeasible);
+        let sweep = self.small.buffers();
+        self.small_order.start();
+        self.small_order.order_feasible::<false>(sweep, &mut []);
+        out.first_front.clear();
+        if feasible_fronts > 0 {
+            sweep.front_into(0, &mut out.first_front);
+        }
+        if !self.infeasible.is_empty() {
+            sort_pairs(&mut self.infeasible, &mut self.buffers.radix);
+            let mut rest = &self.infeasible[..];
+            while let Some(&(violation, _)) = rest.first() {
+                let end = rest
+                    .iter()
+                    .position(|&(v, _)| v != violation)
+                    .unwrap_or(rest.len());
+                let points = &mut self.front_points;
+                points.clear();
+                points.extend(rest[..end].iter().map(|&(_, i)| i));
+                if out.first_front.is_empty() {
+                    out.first_front.extend_from_slice(points);
+                }
+                let distance = &mut self.front_distance;
+                distance.clear();
+                distance.resize(points.len(), 0.0);
+                self.crowding
+                    .front_into(objectives, points, CrowdingVariant::Paper, distance);
+                self.small_order
+                    .order_front(points.iter().copied().zip(distance.iter().copied()));
+                rest = &rest[end..];
+            }
+        }
+        self.small_order.finish(&mut out.order, &mut out.rank);
+        debug_assert_eq!(out.order.len(), objectives.len());
     }
 
     /// The order of [`Self::order_into`] from its fronts and crowding.

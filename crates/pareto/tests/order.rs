@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use loft_pareto::{
     constrained_non_dominated_sort, crowding_distances, pareto_order, CrowdingVariant,
-    ObjectiveMatrix, ParetoOrder, ParetoSorter, SortAlgorithm,
+    ObjectiveMatrix, ParetoOrder, ParetoRanking, ParetoSorter, SortAlgorithm,
 };
 use proptest::prelude::*;
 
@@ -47,8 +47,60 @@ fn check_order(
     Ok(())
 }
 
+/// `sorter.ranking_into` (a sorter of `algorithm`, possibly used before)
+/// gives the order, ranks and first front of `order_into` on a fresh sorter
+/// of the same algorithm, or the same error.
+fn check_ranking(
+    algorithm: SortAlgorithm,
+    sorter: &mut ParetoSorter,
+    points: &PointSet,
+    cv: Option<&[f64]>,
+    out: &mut ParetoRanking,
+) -> Result<(), TestCaseError> {
+    let view = points.view();
+    let mut full = ParetoOrder::default();
+    let want = ParetoSorter::with_algorithm(algorithm).order_into(view, cv, &mut full);
+    let got = sorter.ranking_into(view, cv, out);
+    // As text: an error may carry a NaN (unequal to itself).
+    prop_assert_eq!(format!("{got:?}"), format!("{want:?}"));
+    if want.is_ok() {
+        prop_assert_eq!(&out.order, &full.order);
+        prop_assert_eq!(&out.rank, &full.rank);
+        prop_assert_eq!(&out.first_front, &full.fronts.first().to_vec());
+    }
+    Ok(())
+}
+
+const ALGORITHMS: [SortAlgorithm; 7] = [
+    SortAlgorithm::Auto,
+    SortAlgorithm::SmallSweep2d,
+    SortAlgorithm::Sweep2d,
+    SortAlgorithm::Sweep3d,
+    SortAlgorithm::EnsBs,
+    SortAlgorithm::EnsNdt,
+    SortAlgorithm::DebFast,
+];
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// The lean ranking equals `order_into`'s fields for every algorithm
+    /// (the fused small path and all the general ones, errors for too many
+    /// objectives included), one to three objectives, up to 100 points
+    /// (beyond the small path's 64), with and without violations, one
+    /// sorter reused through inputs of different sizes.
+    #[test]
+    fn ranking_into_equals_order_into(
+        algorithm in prop::sample::select(ALGORITHMS.to_vec()),
+        cases in prop::collection::vec((constrained_points(1..=3, 100), any::<bool>()), 1..5),
+    ) {
+        let mut sorter = ParetoSorter::with_algorithm(algorithm);
+        let mut out = ParetoRanking::default();
+        for ((points, cv), constrained) in &cases {
+            let cv = constrained.then_some(cv.as_slice());
+            check_ranking(algorithm, &mut sorter, points, cv, &mut out)?;
+        }
+    }
 
     #[test]
     fn order_is_fronts_then_crowding_then_index((points, cv) in constrained_points(1..=5, 40)) {
@@ -87,6 +139,59 @@ proptest! {
             prop_assert_eq!(&out, &pareto_order(points.view(), None).unwrap());
         }
     }
+}
+
+/// Violations that do not fit are the errors of `order_into`, on the fused
+/// path and the general one.
+#[test]
+fn ranking_into_rejects_bad_violations() {
+    let data = [0.0, 1.0, 1.0, 0.0, 0.5, 0.5];
+    let points = PointSet {
+        m: 2,
+        data: data.to_vec(),
+    };
+    for algorithm in [SortAlgorithm::Auto, SortAlgorithm::Sweep2d] {
+        let mut sorter = ParetoSorter::with_algorithm(algorithm);
+        let mut out = ParetoRanking::default();
+        for cv in [
+            vec![0.0, 0.0],
+            vec![0.0, -1.0, 0.0],
+            vec![0.0, f64::NAN, 0.0],
+        ] {
+            check_ranking(algorithm, &mut sorter, &points, Some(&cv), &mut out).unwrap();
+            assert!(sorter
+                .ranking_into(points.view(), Some(&cv), &mut out)
+                .is_err());
+        }
+    }
+}
+
+/// The lean ranking of the hand example: infeasible point last; the first
+/// front is feasible. With every point infeasible, the first front is the
+/// least violating one.
+#[test]
+fn hand_computed_ranking() {
+    let data = [
+        0.2, 0.7, 1.0, 1.0, 0.0, 1.0, 0.6, 0.35, 1.0, 0.0, 0.5, 0.4, -1.0, -1.0,
+    ];
+    let view = ObjectiveMatrix::new(&data, 2).unwrap();
+    let mut sorter = ParetoSorter::new();
+    let mut out = ParetoRanking::default();
+    let cv = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3];
+    sorter.ranking_into(view, Some(&cv), &mut out).unwrap();
+    assert_eq!(out.order, vec![2, 4, 0, 3, 5, 1, 6]);
+    assert_eq!(out.rank, vec![3, 6, 1, 4, 2, 5, 7]);
+    assert_eq!(out.first_front, vec![0, 2, 3, 4, 5]);
+    let cv = [0.5, 0.2, 0.5, 0.2, 0.9, 0.5, 0.2];
+    sorter.ranking_into(view, Some(&cv), &mut out).unwrap();
+    assert_eq!(out.first_front, vec![1, 3, 6]);
+    // Front {1, 3, 6}: (1, 1), (0.6, 0.35), (-1, -1); crowding inf, 2, inf:
+    // the extremes 1 and 6 by index, then 3.
+    assert_eq!(&out.order[..3], &[1, 6, 3]);
+    sorter
+        .ranking_into(ObjectiveMatrix::new(&[], 2).unwrap(), None, &mut out)
+        .unwrap();
+    assert_eq!(out, ParetoRanking::default());
 }
 
 #[test]

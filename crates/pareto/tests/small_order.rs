@@ -13,7 +13,7 @@ mod common;
 use common::*;
 use loft_pareto::{
     constrained_non_dominated_sort, crowding_distances, CrowdingVariant, Fronts, ObjectiveMatrix,
-    ParetoOrder, ParetoSorter, SortAlgorithm,
+    ParetoOrder, ParetoRanking, ParetoSorter, SortAlgorithm,
 };
 use proptest::prelude::*;
 
@@ -88,7 +88,8 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
-/// `order_into` and `sort_into` of `sorter` on `points` equal the reference.
+/// `order_into`, `ranking_into` and `sort_into` of `sorter` on `points`
+/// equal the reference.
 fn check(
     sorter: &mut ParetoSorter,
     points: &PointSet,
@@ -116,6 +117,11 @@ fn check(
     );
     prop_assert_eq!(&got.order, &want.order);
     prop_assert_eq!(&got.rank, &want.rank);
+    let mut ranking = ParetoRanking::default();
+    sorter.ranking_into(view, violations, &mut ranking).unwrap();
+    prop_assert_eq!(&ranking.order, &want.order);
+    prop_assert_eq!(&ranking.rank, &want.rank);
+    prop_assert_eq!(&ranking.first_front[..], want.fronts.first());
     let mut fronts = Fronts::default();
     sorter.sort_into(view, violations, &mut fronts).unwrap();
     prop_assert_eq!(&fronts, &want.fronts);

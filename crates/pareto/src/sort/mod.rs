@@ -68,10 +68,11 @@ pub enum SortAlgorithm {
     /// The two-objective sweep of [`Sweep2d`](Self::Sweep2d) for small
     /// inputs (an optimizer's population, up to 64 points): the `f64`
     /// points are sorted by a bucket pass on the first objective and
-    /// insertion sort instead of the general key sort, and ranked in one
-    /// pass into fixed-size buffers; [`ParetoSorter::order_into`] computes
-    /// the crowding distances and the order straight from that pass. O(N²)
-    /// worst case in the sort, the fastest choice up to a few dozen points;
+    /// insertion sort instead of the general key sort, and ranked into
+    /// fixed-size buffers by branch-free passes, one per front;
+    /// [`ParetoSorter::order_into`] and [`ParetoSorter::ranking_into`]
+    /// compute the crowding distances and the order straight from them.
+    /// O(N²) worst case, the fastest choice up to a few dozen points;
     /// asked for more than 64 points it runs [`Sweep2d`](Self::Sweep2d)'s
     /// path (same fronts). One objective is handled as two with a constant
     /// second one.
