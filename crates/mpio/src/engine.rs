@@ -312,6 +312,7 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
     let shape = Shape {
         dimension: d,
         objectives: m,
+        constrained,
         bounds,
         velocity_lower,
         velocity_upper,
@@ -435,6 +436,9 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
 struct Shape<'a> {
     dimension: usize,
     objectives: usize,
+    /// Whether the problem has constraints (only then can a candidate be
+    /// infeasible, and re-created).
+    constrained: bool,
     bounds: &'a Bounds,
     velocity_lower: &'a [f64],
     velocity_upper: &'a [f64],
@@ -477,6 +481,21 @@ struct Rows<'a> {
 /// whether the budget ran out before every survivor was updated (the rest
 /// keep their state).
 ///
+/// Two schedules with the same results, bit for bit:
+/// - with constraints, each pigeon is updated, then evaluated, re-created
+///   and retained before the next one is updated: a re-creation draws from
+///   the generator between two pigeons' updates;
+/// - without constraints no candidate is ever infeasible, so only the
+///   updates draw, and an update reads only `X^{Nc-1}` and the round's
+///   constants: all the updates run first, then all the evaluations. The
+///   same draws in the same order and the same operations on the same
+///   values, but neither loop waits on the other: the update loop has no
+///   call in it (an evaluation is an indirect call, around which the
+///   floating-point registers are saved and restored), and consecutive
+///   evaluations, independent of each other, overlap in the processor
+///   (measured 5–8 % faster per paper-size call, for 3 % more
+///   instructions; `docs/performance.md`).
+///
 /// A function of its own: the engine's round loop around it keeps many
 /// buffers alive, and this inner loop gets the registers to itself.
 ///
@@ -503,110 +522,257 @@ fn fly_round<H: Hierarchy + ?Sized, const D: usize>(
     debug_assert!(D == 0 || D == shape.dimension);
     let d = if D == 0 { shape.dimension } else { D };
     let (m, bounds) = (shape.objectives, shape.bounds);
-    let global_best_per_pigeon = p.global_best_draw == GlobalBestDraw::PerPigeon;
-    let archive_len = round.archive_decisions.len() / d;
-    // Every per-dimension slice cut to `d` once, for the leaders' flights.
-    let limits = FlightLimits {
-        velocity_lower: &shape.velocity_lower[..d],
-        velocity_upper: &shape.velocity_upper[..d],
-        lower: &bounds.lower()[..d],
-        upper: &bounds.upper()[..d],
+    let flight = Flight {
+        p,
+        hierarchy,
+        round,
+        shape,
+        global_best_per_pigeon: p.global_best_draw == GlobalBestDraw::PerPigeon,
+        archive_len: round.archive_decisions.len() / d,
+        // Every per-dimension slice cut to `d` once, for the leaders' flights.
+        limits: FlightLimits {
+            velocity_lower: &shape.velocity_lower[..d],
+            velocity_upper: &shape.velocity_upper[..d],
+            lower: &bounds.lower()[..d],
+            upper: &bounds.upper()[..d],
+        },
+        landmark: &round.landmark[..d],
+        follower_view: FollowerView {
+            rank: 0,
+            order,
+            previous: previous_positions,
+            dimension: d,
+            bounds,
+        },
     };
-    let landmark = &round.landmark[..d];
-    let archive_member = |i: usize| &round.archive_decisions[i * d..(i + 1) * d];
-    // `X_g`: drawn once for the round, or per leader below.
-    let mut global_best = archive_member(round.global_best);
-    let follower_view = FollowerView {
-        rank: 0,
-        order,
-        previous: previous_positions,
-        dimension: d,
-        bounds,
-    };
+    // `X_g`: drawn once for the round, or per leader in `Flight::update`.
+    let mut global_best = flight.archive_member(round.global_best);
+    // The surviving pigeons in index order, `(rank, X_i^{Nc-1})`, and the
+    // doomed (already deleted from the rows) left out by each loop.
+    let pigeons = || ranks.iter().zip(previous_positions.chunks_exact(d));
+    if shape.constrained {
+        let mut kept = rows
+            .positions
+            .chunks_exact_mut(d)
+            .zip(rows.velocities.chunks_exact_mut(d))
+            .zip(rows.objectives.chunks_exact_mut(m))
+            .zip(rows.violations.iter_mut().zip(rows.fresh.iter_mut()));
+        let mut evaluated = 0u64;
+        for (&rank, previous) in pigeons() {
+            if rank > round.survivors {
+                continue;
+            }
+            if evaluated == round.evaluations_allowed {
+                return Ok(true);
+            }
+            // As many rows as survivors: never `None`.
+            let Some((((next, velocity), objectives), (violation, fresh))) = kept.next() else {
+                break;
+            };
+            flight.update(rank, previous, next, velocity, &mut global_best, rng);
+            evaluated += 1;
+            evaluate_and_retain(
+                p,
+                bounds,
+                previous,
+                next,
+                OldState {
+                    objectives,
+                    violation,
+                    fresh,
+                },
+                candidate,
+                evaluator,
+                rng,
+            )?;
+        }
+        return Ok(false);
+    }
+    // Without constraints: all the updates, then all the evaluations.
+    let mut updated = 0u64;
     let mut kept = rows
         .positions
         .chunks_exact_mut(d)
-        .zip(rows.velocities.chunks_exact_mut(d))
+        .zip(rows.velocities.chunks_exact_mut(d));
+    for (&rank, previous) in pigeons() {
+        if rank > round.survivors {
+            continue;
+        }
+        if updated == round.evaluations_allowed {
+            break;
+        }
+        let Some((next, velocity)) = kept.next() else {
+            break;
+        };
+        flight.update(rank, previous, next, velocity, &mut global_best, rng);
+        updated += 1;
+    }
+    let mut kept = rows
+        .positions
+        .chunks_exact_mut(d)
         .zip(rows.objectives.chunks_exact_mut(m))
         .zip(rows.violations.iter_mut().zip(rows.fresh.iter_mut()));
     let mut evaluated = 0u64;
-    for (&rank, previous) in ranks.iter().zip(previous_positions.chunks_exact(d)) {
+    for (&rank, previous) in pigeons() {
         if rank > round.survivors {
-            continue; // doomed: already deleted
+            continue;
         }
-        if evaluated == round.evaluations_allowed {
-            return Ok(true);
+        if evaluated == updated {
+            // The budget stopped the round: is a survivor left over?
+            return Ok(kept.next().is_some());
         }
-        // As many rows as survivors: never `None`.
-        let Some((((next, velocity), old_objectives), (old_violation, fresh))) = kept.next() else {
+        let Some(((next, objectives), (violation, fresh))) = kept.next() else {
             break;
         };
-        if rank <= round.leaders {
-            if global_best_per_pigeon {
-                global_best = archive_member(rng.random_range(0..archive_len));
-            }
-            // Eqs. 19-20: velocity, its clamp, the clamped position.
-            let pulls = [
-                Pull {
-                    target: global_best,
-                    weight: round.coefficients.global_best_weight,
-                },
-                Pull {
-                    target: landmark,
-                    weight: round.coefficients.landmark_weight,
-                },
-            ];
-            if p.random_draws == RandomDraws::PerPigeon {
-                fly_leader(
-                    velocity,
-                    previous,
-                    round.coefficients.decay,
-                    &pulls,
-                    rng,
-                    &limits,
-                    next,
-                );
-            } else {
-                update_velocity(
-                    velocity,
-                    previous,
-                    round.coefficients.decay,
-                    &pulls,
-                    p.random_draws,
-                    rng,
-                );
-                clamp_velocity(velocity, shape.velocity_lower, shape.velocity_upper);
-                advance_position(previous, velocity, bounds, next);
-            }
-        } else {
-            // A follower learns some coordinates and keeps the others.
-            copy_row(next, previous);
-            follow(hierarchy, &follower_view, rank, next, rng);
-        }
-        // Step 5 (seed §5 Step 7): evaluate, re-create, greedy retention.
         evaluated += 1;
-        let mut violation = evaluator.evaluate_to(next, candidate)?;
-        // (A feasible candidate is never re-created: skip the call.)
-        if violation > 0.0 {
-            violation = recreate_while_infeasible(
-                next,
-                candidate,
+        evaluate_and_retain(
+            p,
+            bounds,
+            previous,
+            next,
+            OldState {
+                objectives,
                 violation,
-                p.recreation_limit,
-                |x| sample_box(rng, bounds.lower(), bounds.upper(), x),
-                |x, f| evaluator.evaluate_recreation_to(x, f),
-            )?
-            .0;
-        }
-        if keeps_old_state(old_objectives, *old_violation, candidate, violation) {
-            copy_row(next, previous);
-        } else {
-            copy_short_row(old_objectives, candidate);
-            *old_violation = violation;
-            *fresh = true;
-        }
+                fresh,
+            },
+            candidate,
+            evaluator,
+            rng,
+        )?;
     }
     Ok(false)
+}
+
+/// What every pigeon's update of a round reads (Steps 3-4).
+struct Flight<'a, H: ?Sized> {
+    p: &'a MpioParams,
+    hierarchy: &'a H,
+    round: &'a Round<'a>,
+    shape: &'a Shape<'a>,
+    global_best_per_pigeon: bool,
+    archive_len: usize,
+    limits: FlightLimits<'a>,
+    /// `X_center` (Eq. 18), cut to the dimension.
+    landmark: &'a [f64],
+    follower_view: FollowerView<'a>,
+}
+
+impl<'a, H: Hierarchy + ?Sized> Flight<'a, H> {
+    /// The decision vector of archive member `i`.
+    #[inline(always)]
+    fn archive_member(&self, i: usize) -> &'a [f64] {
+        let d = self.landmark.len();
+        &self.round.archive_decisions[i * d..(i + 1) * d]
+    }
+
+    /// Writes `X_i^{Nc}` of the pigeon of rank `rank` into `next` (from
+    /// `previous`, its `X_i^{Nc-1}`) and updates its `velocity`: a general
+    /// leader by Eqs. 19-20 towards `global_best` (`X_g`, redrawn here when
+    /// drawn per pigeon), a follower by the hierarchy's rule.
+    #[inline(always)]
+    fn update(
+        &self,
+        rank: usize,
+        previous: &[f64],
+        next: &mut [f64],
+        velocity: &mut [f64],
+        global_best: &mut &'a [f64],
+        rng: &mut LoftRng,
+    ) {
+        if rank > self.round.leaders {
+            // A follower learns some coordinates and keeps the others.
+            copy_row(next, previous);
+            follow(self.hierarchy, &self.follower_view, rank, next, rng);
+            return;
+        }
+        if self.global_best_per_pigeon {
+            *global_best = self.archive_member(rng.random_range(0..self.archive_len));
+        }
+        let coefficients = &self.round.coefficients;
+        // Eqs. 19-20: velocity, its clamp, the clamped position.
+        let pulls = [
+            Pull {
+                target: global_best,
+                weight: coefficients.global_best_weight,
+            },
+            Pull {
+                target: self.landmark,
+                weight: coefficients.landmark_weight,
+            },
+        ];
+        if self.p.random_draws == RandomDraws::PerPigeon {
+            fly_leader(
+                velocity,
+                previous,
+                coefficients.decay,
+                &pulls,
+                rng,
+                &self.limits,
+                next,
+            );
+        } else {
+            update_velocity(
+                velocity,
+                previous,
+                coefficients.decay,
+                &pulls,
+                self.p.random_draws,
+                rng,
+            );
+            clamp_velocity(
+                velocity,
+                self.shape.velocity_lower,
+                self.shape.velocity_upper,
+            );
+            advance_position(previous, velocity, self.shape.bounds, next);
+        }
+    }
+}
+
+/// A surviving pigeon's retained state: its objectives, violation and
+/// archive flag (rows of the compacted buffers).
+struct OldState<'r> {
+    objectives: &'r mut [f64],
+    violation: &'r mut f64,
+    fresh: &'r mut bool,
+}
+
+/// Step 5 (seed §5 Step 7) for one updated pigeon: evaluates `next`,
+/// re-creates it while infeasible, and keeps the new state or, by greedy
+/// retention, the old one (`previous` and `old`).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn evaluate_and_retain(
+    p: &MpioParams,
+    bounds: &Bounds,
+    previous: &[f64],
+    next: &mut [f64],
+    old: OldState<'_>,
+    candidate: &mut [f64],
+    evaluator: &mut Evaluator<'_>,
+    rng: &mut LoftRng,
+) -> Result<(), EvaluationError> {
+    let mut violation = evaluator.evaluate_to(next, candidate)?;
+    // (A feasible candidate is never re-created: skip the call.)
+    if violation > 0.0 {
+        violation = recreate_while_infeasible(
+            next,
+            candidate,
+            violation,
+            p.recreation_limit,
+            |x| sample_box(rng, bounds.lower(), bounds.upper(), x),
+            |x, f| evaluator.evaluate_recreation_to(x, f),
+        )?
+        .0;
+    }
+    if keeps_old_state(old.objectives, *old.violation, candidate, violation) {
+        copy_row(next, previous);
+    } else {
+        copy_short_row(old.objectives, candidate);
+        *old.violation = violation;
+        *old.fresh = true;
+    }
+    Ok(())
 }
 
 /// A follower's update by the hierarchy's rule, out of the leaders' way:
@@ -767,31 +933,61 @@ mod tests {
         }
     }
 
-    /// Runs one round of `fly_round::<_, D>` on a fixed random state of
-    /// `n` pigeons of dimension `d` (a constrained problem, so that some
-    /// candidates are re-created) and returns everything it wrote: the rows,
-    /// the generator's next draw and the evaluation counts.
-    fn one_round<const D: usize>(
-        d: usize,
+    /// One round's setting (besides the dimension `D`).
+    #[derive(Debug, Clone, Copy)]
+    struct Case {
+        dimension: usize,
         draws: RandomDraws,
         per_pigeon_best: bool,
-    ) -> RoundWrites {
-        let problem = loft_core::FnProblemWithConstraints::new(
-            "disc",
-            Bounds::unit(d).expect("d >= 1"),
-            2,
-            1,
-            |x, f, g| {
-                f[0] = x[0];
-                f[1] = x.iter().skip(1).sum::<f64>() + 1.0 - x[0];
-                // Infeasible outside a disc around the centre.
-                g[0] = x.iter().map(|v| (v - 0.5) * (v - 0.5)).sum::<f64>() - 0.2;
-            },
-        )
-        .expect("a valid problem");
+        /// Whether the problem has a constraint (and some candidates are
+        /// re-created).
+        constrained_problem: bool,
+        /// Whether the round runs the interleaved schedule (the one for
+        /// constrained problems; valid for any problem).
+        interleaved: bool,
+        evaluations_allowed: u64,
+    }
+
+    /// Runs one round of `fly_round::<_, D>` on a fixed random state of 12
+    /// pigeons and returns everything it wrote: the rows, whether the budget
+    /// stopped it, the generator's next draw and the evaluation counts. The
+    /// position rows are NaN on entry unless the budget stops the round
+    /// early (as the engine leaves them), so reading one would show.
+    fn one_round<const D: usize>(case: Case) -> RoundWrites {
+        let d = case.dimension;
+        let objectives_of = |x: &[f64], f: &mut [f64]| {
+            f[0] = x[0];
+            f[1] = x.iter().skip(1).sum::<f64>() + 1.0 - x[0];
+        };
+        let problem: Box<dyn Problem> = if case.constrained_problem {
+            Box::new(
+                loft_core::FnProblemWithConstraints::new(
+                    "disc",
+                    Bounds::unit(d).expect("d >= 1"),
+                    2,
+                    1,
+                    move |x, f, g| {
+                        objectives_of(x, f);
+                        // Infeasible outside a disc around the centre.
+                        g[0] = x.iter().map(|v| (v - 0.5) * (v - 0.5)).sum::<f64>() - 0.2;
+                    },
+                )
+                .expect("a valid problem"),
+            )
+        } else {
+            Box::new(
+                loft_core::FnProblem::new(
+                    "plane",
+                    Bounds::unit(d).expect("d >= 1"),
+                    2,
+                    objectives_of,
+                )
+                .expect("a valid problem"),
+            )
+        };
         let mut params = MpioParams::paper();
-        params.random_draws = draws;
-        if per_pigeon_best {
+        params.random_draws = case.draws;
+        if case.per_pigeon_best {
             params.global_best_draw = GlobalBestDraw::PerPigeon;
         }
         let checked = params.check().expect("valid");
@@ -806,7 +1002,13 @@ mod tests {
         let mut objectives = fill(n * 2, 1.0);
         let mut violations: Vec<f64> = fill(n, 1.0)
             .into_iter()
-            .map(|v| if v < 0.5 { 0.0 } else { v })
+            .map(|v| {
+                if v < 0.5 || !case.constrained_problem {
+                    0.0
+                } else {
+                    v
+                }
+            })
             .collect();
         let archive = fill(4 * d, 1.0);
         let landmark = fill(d, 1.0);
@@ -822,8 +1024,10 @@ mod tests {
             v.sort_unstable();
             v
         };
-        let mut next = vec![0.0; survivors * d];
-        copy_surviving_rows(&previous, &mut next, d, n, &doomed);
+        let mut next = vec![f64::NAN; survivors * d];
+        if case.evaluations_allowed < survivors as u64 {
+            copy_surviving_rows(&previous, &mut next, d, n, &doomed);
+        }
         delete_rows(&mut velocities, d, n, &doomed);
         delete_rows(&mut objectives, 2, n, &doomed);
         delete_rows(&mut violations, 1, n, &doomed);
@@ -834,6 +1038,7 @@ mod tests {
         let shape = Shape {
             dimension: d,
             objectives: 2,
+            constrained: case.interleaved,
             bounds: problem.bounds(),
             velocity_lower: &velocity_lower,
             velocity_upper: &velocity_upper,
@@ -846,9 +1051,9 @@ mod tests {
             landmark: &landmark,
             archive_decisions: &archive,
             global_best: 2,
-            evaluations_allowed: u64::MAX,
+            evaluations_allowed: case.evaluations_allowed,
         };
-        let mut evaluator = Evaluator::new(&problem).expect("valid");
+        let mut evaluator = Evaluator::new(&*problem).expect("valid");
         let mut candidate = vec![0.0; 2];
         let out_of_budget = fly_round::<_, D>(
             p,
@@ -870,7 +1075,6 @@ mod tests {
             &mut rng,
         )
         .expect("evaluations succeed");
-        assert!(!out_of_budget);
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect();
         RoundWrites {
             positions: bits(&next),
@@ -878,6 +1082,7 @@ mod tests {
             objectives: bits(&objectives[..survivors * 2]),
             violations: bits(&violations[..survivors]),
             fresh,
+            out_of_budget,
             next_draw: rng.random(),
             counts: evaluator.counts(),
         }
@@ -891,30 +1096,81 @@ mod tests {
         objectives: Vec<u64>,
         violations: Vec<u64>,
         fresh: Vec<bool>,
+        out_of_budget: bool,
         next_draw: u64,
         counts: loft_core::EvaluationCounts,
     }
 
     /// The round compiled for a constant dimension equals the generic one,
     /// bit for bit and draw for draw, whatever the draw options (leaders,
-    /// followers, re-creations and retention all happen in the round).
+    /// followers, re-creations and retention all happen in the round), with
+    /// and without a budget stop.
     #[test]
     fn dimension_specialised_rounds_equal_the_generic_round() {
         for draws in [RandomDraws::PerPigeon, RandomDraws::PerDimension] {
             for per_pigeon_best in [false, true] {
-                let generic = one_round::<0>(5, draws, per_pigeon_best);
-                assert_eq!(generic.counts.base, 10);
-                assert!(
-                    generic.counts.recreations > 0,
-                    "the round re-creates some pigeons"
-                );
-                assert!(
-                    generic.fresh.iter().any(|&f| f) && generic.fresh.iter().any(|&f| !f),
-                    "some pigeons move, some are retained"
-                );
-                assert_eq!(one_round::<5>(5, draws, per_pigeon_best), generic);
-                let one = one_round::<1>(1, draws, per_pigeon_best);
-                assert_eq!(one_round::<0>(1, draws, per_pigeon_best), one);
+                for evaluations_allowed in [u64::MAX, 10, 6] {
+                    let case = Case {
+                        dimension: 5,
+                        draws,
+                        per_pigeon_best,
+                        constrained_problem: true,
+                        interleaved: true,
+                        evaluations_allowed,
+                    };
+                    let generic = one_round::<0>(case);
+                    assert_eq!(generic.counts.base, evaluations_allowed.min(10));
+                    assert_eq!(generic.out_of_budget, evaluations_allowed < 10);
+                    assert!(
+                        generic.counts.recreations > 0,
+                        "the round re-creates some pigeons"
+                    );
+                    assert!(
+                        generic.fresh.iter().any(|&f| f) && generic.fresh.iter().any(|&f| !f),
+                        "some pigeons move, some are not"
+                    );
+                    assert_eq!(one_round::<5>(case), generic);
+                    let one = Case {
+                        dimension: 1,
+                        ..case
+                    };
+                    assert_eq!(one_round::<1>(one), one_round::<0>(one));
+                }
+            }
+        }
+    }
+
+    /// For a problem without constraints the two-pass schedule (all
+    /// updates, then all evaluations) writes exactly what the interleaved
+    /// one does, draw for draw, with and without a budget stop; and no
+    /// position is read before it is written.
+    #[test]
+    fn the_two_pass_round_equals_the_interleaved_round() {
+        for draws in [RandomDraws::PerPigeon, RandomDraws::PerDimension] {
+            for per_pigeon_best in [false, true] {
+                for evaluations_allowed in [u64::MAX, 10, 6, 0] {
+                    let case = Case {
+                        dimension: 5,
+                        draws,
+                        per_pigeon_best,
+                        constrained_problem: false,
+                        interleaved: true,
+                        evaluations_allowed,
+                    };
+                    let interleaved = one_round::<5>(case);
+                    assert_eq!(interleaved.counts.base, evaluations_allowed.min(10));
+                    assert_eq!(interleaved.counts.recreations, 0);
+                    assert!(interleaved
+                        .positions
+                        .iter()
+                        .all(|&x| !f64::from_bits(x).is_nan()));
+                    let two_pass = Case {
+                        interleaved: false,
+                        ..case
+                    };
+                    assert_eq!(one_round::<5>(two_pass), interleaved);
+                    assert_eq!(one_round::<0>(two_pass), interleaved);
+                }
             }
         }
     }
