@@ -75,9 +75,25 @@ pub fn keeps_old_state(
         old_violation == 0.0,
         new_violation == 0.0,
     ) {
-        // Both feasible with two objectives (the common case): `dominates`
-        // with its loop written out, the same comparisons in the same order
-        // (`!(a > b)`, not `a <= b`: a NaN is "not worse" there as well).
+        // Both feasible with two objectives (the common case): `dominates`,
+        // decided on the differences `d = a - b`. For values whose
+        // difference is not NaN, `a > b` iff `d > 0` and `a < b` iff `d < 0`
+        // (exact in IEEE arithmetic: a difference of distinct values is never
+        // zero, an overflow keeps its sign, and zeros of either sign are
+        // equal), so the old state dominates iff `max(d) <= 0 < -min(d)`.
+        // Why not the comparisons themselves: each of them alone is a coin
+        // flip for a moving flock, and the branch on the first one, which
+        // waits for the candidate's evaluation, is mispredicted about half
+        // the time, each time discarding the work on the next evaluations;
+        // `max(d) <= 0` is nearly always false (the verdict is nearly always
+        // "move"), so it is predicted and the evaluations overlap.
+        let (d0, d1) = (a0 - b0, a1 - b1);
+        if !(d0.is_nan() | d1.is_nan()) {
+            let (low, high) = if d0 < d1 { (d0, d1) } else { (d1, d0) };
+            return high <= 0.0 && low < 0.0;
+        }
+        // A NaN difference (a NaN or two equal infinities): the comparisons,
+        // `!(a > b)`, not `a <= b`: a NaN is "not worse" there as well.
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         return !(a0 > b0) && !(a1 > b1) && (a0 < b0 || a1 < b1);
     }
