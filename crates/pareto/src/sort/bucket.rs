@@ -11,6 +11,14 @@ pub(crate) const MAX_ITEMS: usize = 64;
 /// Masks an index into a buffer of [`MAX_ITEMS`] entries.
 pub(crate) const MASK: usize = MAX_ITEMS - 1;
 
+/// Buckets per item: two halve the expected number of items sharing a
+/// bucket (the inversions left to the insertion sort, each a mispredicted
+/// branch there) at the cost of a longer prefix sum.
+const BUCKETS_PER_ITEM: usize = 2;
+/// The most buckets (a power of two, for the index mask).
+const BUCKETS_MAX: usize = BUCKETS_PER_ITEM * MAX_ITEMS;
+const BUCKET_MASK: usize = BUCKETS_MAX - 1;
+
 /// Below this many items the bucket pass costs more than it saves.
 const BUCKET_MIN: usize = 12;
 
@@ -26,14 +34,14 @@ pub(crate) struct Buckets {
     /// Bucket of each item.
     bucket: [u8; MAX_ITEMS],
     /// Items per bucket, then each bucket's next slot.
-    counts: [u8; MAX_ITEMS + 1],
+    counts: [u8; BUCKETS_MAX + 1],
 }
 
 impl Default for Buckets {
     fn default() -> Self {
         Self {
             bucket: [0; MAX_ITEMS],
-            counts: [0; MAX_ITEMS + 1],
+            counts: [0; BUCKETS_MAX + 1],
         }
     }
 }
@@ -61,7 +69,8 @@ impl Buckets {
         if n < BUCKET_MIN {
             return false;
         }
-        let scale = (n - 1) as f64 / (high - low);
+        let buckets = BUCKETS_PER_ITEM * n;
+        let scale = (buckets - 1) as f64 / (high - low);
         if !(scale.is_finite() && scale > 0.0) {
             return false;
         }
@@ -70,12 +79,13 @@ impl Buckets {
         for (j, b) in bucket[..n].iter_mut().enumerate() {
             // `(v - low) * scale` lies in `[0, n - 1]` up to rounding, `-0.0`
             // included; the mask only spares the bounds check.
-            let k = (((value(j) - low) * scale + ROUND).to_bits() & MANTISSA) as usize & MASK;
+            let k =
+                (((value(j) - low) * scale + ROUND).to_bits() & MANTISSA) as usize & BUCKET_MASK;
             *b = k as u8;
             counts[k + 1] += 1;
         }
         // `counts[b]` becomes the first slot of bucket `b`.
-        for b in 1..n {
+        for b in 1..buckets {
             counts[b] += counts[b - 1];
         }
         true
@@ -85,7 +95,7 @@ impl Buckets {
     /// item order, which makes the distribution stable).
     #[inline]
     pub(crate) fn slot(&mut self, j: usize) -> usize {
-        let slot = &mut self.counts[usize::from(self.bucket[j & MASK])];
+        let slot = &mut self.counts[usize::from(self.bucket[j & MASK]) & BUCKET_MASK];
         let s = usize::from(*slot) & MASK;
         *slot += 1;
         s
