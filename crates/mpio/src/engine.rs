@@ -321,8 +321,23 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
         && !budget.is_exhausted(evaluator.counts(), iteration)
     {
         let nc = iteration as usize + 1;
-        // Step 1: ranks and landmark (Eq. 18) from X^{Nc-1}.
-        ranking.sort(problem, &objectives[..n * m], &violations[..n], constrained)?;
+        // Step 1: ranks and landmark (Eq. 18) from X^{Nc-1}. Without
+        // followers among the survivors (basic MPIO) the round reads only
+        // which pigeons are doomed (the ranks above `N - N_d`) and the first
+        // front, so the order within the fronts before them is not needed.
+        let survivors = n - p.reduction;
+        let exact_from = if hierarchy.leaders(n) >= survivors {
+            survivors
+        } else {
+            0
+        };
+        ranking.sort_tail(
+            problem,
+            &objectives[..n * m],
+            &violations[..n],
+            constrained,
+            exact_from,
+        )?;
         landmark_mean(positions, d, ranking.first_front(), landmark);
         // Step 2: archive A = ND(A ∪ S1) and the random global best X_g.
         for &i in ranking.first_front() {
@@ -345,7 +360,6 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
         // whole row of X^{Nc} (a follower from a copy of its X^{Nc-1}), so
         // X^{Nc-1} is copied into the rows only when the budget stops the
         // round early: the pigeons left over keep their positions.
-        let survivors = n - p.reduction;
         doomed.clear();
         doomed.extend_from_slice(&ranking.order()[survivors..n]);
         doomed.sort_unstable();

@@ -32,13 +32,37 @@ impl Ranking {
         violations: &[f64],
         constrained: bool,
     ) -> Result<(), EvaluationError> {
+        self.sort_tail(problem, objectives, violations, constrained, 0)
+    }
+
+    /// [`Self::sort`] for a round that reads the ranks and the order only
+    /// from rank `from + 1` on (`ParetoSorter::ranking_tail_into`): the
+    /// first front, the fronts and every rank above `from` are exact; the
+    /// pigeons of a front that ends at rank `from` or before hold that
+    /// front's ranks in an unspecified order.
+    ///
+    /// # Errors
+    /// As [`Self::sort`].
+    pub fn sort_tail(
+        &mut self,
+        problem: &dyn Problem,
+        objectives: &[f64],
+        violations: &[f64],
+        constrained: bool,
+        from: usize,
+    ) -> Result<(), EvaluationError> {
         let to_error = |e: ParetoError| EvaluationError::Failed {
             problem: problem.name().to_string(),
             message: format!("cannot rank the population: {e}"),
         };
         let matrix = ObjectiveMatrix::new(objectives, problem.objectives()).map_err(to_error)?;
         self.sorter
-            .ranking_into(matrix, constrained.then_some(violations), &mut self.order)
+            .ranking_tail_into(
+                matrix,
+                constrained.then_some(violations),
+                from,
+                &mut self.order,
+            )
             .map_err(to_error)
     }
 

@@ -151,10 +151,16 @@ impl SmallOrder {
     /// `crowding[p]` for every ranked point (without, `crowding` is not
     /// touched); puts the fronts' points in order (front ascending,
     /// crowding descending, point ascending).
+    ///
+    /// Without `CROWDING`, the fronts that end before position `exact_from`
+    /// of the order are put in the sweep's order (ascending first
+    /// objective) instead of their crowding order: a caller that reads the
+    /// order from `exact_from` on only.
     pub(crate) fn order_feasible<const CROWDING: bool>(
         &mut self,
         sweep: &Buffers,
         crowding: &mut [f64],
+        exact_from: usize,
     ) {
         let b = self.buffers();
         let sorted = sweep.sorted();
@@ -162,6 +168,12 @@ impl SmallOrder {
         for k in 0..sweep.fronts {
             let k = k & MASK;
             let positions = sweep.front(k);
+            if !CROWDING && b.filled + positions.len() <= exact_from {
+                for &position in positions {
+                    b.put(at(position).index);
+                }
+                continue;
+            }
             // (Fronts are never empty.)
             let Some((&head, &tail)) = positions.first().zip(positions.last()) else {
                 continue;

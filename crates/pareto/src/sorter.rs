@@ -327,7 +327,7 @@ impl ParetoSorter {
         out.crowding.resize(n, 0.0);
         self.small_order.start();
         self.small_order
-            .order_feasible::<true>(self.small.buffers(), &mut out.crowding);
+            .order_feasible::<true>(self.small.buffers(), &mut out.crowding, 0);
         // Infeasible fronts: the general crowding (their points are not
         // sorted by objectives).
         for front in &out.fronts.fronts()[feasible_fronts..] {
@@ -363,6 +363,45 @@ impl ParetoSorter {
         violations: Option<&[f64]>,
         out: &mut ParetoRanking,
     ) -> Result<(), ParetoError> {
+        self.ranking_tail_into(objectives, violations, 0, out)
+    }
+
+    /// [`Self::ranking_into`] for a caller that reads the order only from
+    /// position `from` (0-based) on, as basic MPIO does (its only use of the
+    /// order is the `N_d` worst points). Exact: the first front, the fronts
+    /// (the points at the positions of each front are those of the front),
+    /// and the order and ranks of every point of a front that reaches
+    /// position `from` or beyond, so `order[from..]` and the ranks of its
+    /// points equal those of [`Self::ranking_into`]. Within a front that
+    /// ends before `from` the points may be in another order (on the fused
+    /// small path: ascending first objective, without computing crowding
+    /// distances); `rank` is the inverse of `order` throughout.
+    ///
+    /// ```
+    /// use loft_pareto::{ObjectiveMatrix, ParetoRanking, ParetoSorter};
+    /// // Front 1: (0, 1), (0.5, 0.5), (1, 0); front 2: (1, 1).
+    /// let data = [0.0, 1.0,  0.5, 0.5,  1.0, 0.0,  1.0, 1.0];
+    /// let mut sorter = ParetoSorter::new();
+    /// let (mut tail, mut full) = (ParetoRanking::default(), ParetoRanking::default());
+    /// sorter.ranking_tail_into(ObjectiveMatrix::new(&data, 2)?, None, 3, &mut tail)?;
+    /// sorter.ranking_into(ObjectiveMatrix::new(&data, 2)?, None, &mut full)?;
+    /// assert_eq!(tail.order[3..], full.order[3..]);
+    /// assert_eq!(tail.first_front, full.first_front);
+    /// // The first front, which ends before position 3, is by first objective.
+    /// assert_eq!(tail.order, vec![0, 1, 2, 3]);
+    /// assert_eq!(full.order, vec![0, 2, 1, 3]);
+    /// # Ok::<(), loft_pareto::ParetoError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Self::sort_into`].
+    pub fn ranking_tail_into(
+        &mut self,
+        objectives: ObjectiveMatrix<'_>,
+        violations: Option<&[f64]>,
+        from: usize,
+        out: &mut ParetoRanking,
+    ) -> Result<(), ParetoError> {
         let (n, m) = (objectives.len(), objectives.objectives());
         if m == 2
             && n <= SMALL_2D_MAX
@@ -371,7 +410,7 @@ impl ParetoSorter {
             if let Some(cv) = violations {
                 check_violations(cv, n)?;
             }
-            self.ranking_small_2d(objectives, violations, out);
+            self.ranking_small_2d(objectives, violations, from, out);
             return Ok(());
         }
         // The caller's order and rank vectors go through the full order (no copy).
@@ -399,6 +438,7 @@ impl ParetoSorter {
         &mut self,
         objectives: ObjectiveMatrix<'_>,
         violations: Option<&[f64]>,
+        exact_from: usize,
         out: &mut ParetoRanking,
     ) {
         self.infeasible.clear();
@@ -407,7 +447,8 @@ impl ParetoSorter {
                 .rank::<false>(objectives, violations, &mut self.infeasible);
         let sweep = self.small.buffers();
         self.small_order.start();
-        self.small_order.order_feasible::<false>(sweep, &mut []);
+        self.small_order
+            .order_feasible::<false>(sweep, &mut [], exact_from);
         out.first_front.clear();
         if feasible_fronts > 0 {
             sweep.front_into(0, &mut out.first_front);

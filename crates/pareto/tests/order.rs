@@ -102,6 +102,43 @@ proptest! {
         }
     }
 
+    /// The tail ranking: exact from position `from` on (order and ranks),
+    /// the first front, and the fronts position by position; `rank` the
+    /// inverse of `order`; for every algorithm, with and without
+    /// violations, `from` anywhere from 0 to beyond the end.
+    #[test]
+    fn ranking_tail_into_is_exact_from_its_position(
+        algorithm in prop::sample::select(ALGORITHMS.to_vec()),
+        ((points, cv), constrained) in (constrained_points(1..=3, 70), any::<bool>()),
+        from_fraction in 0.0f64..1.2,
+    ) {
+        let n = points.n();
+        let cv = constrained.then_some(cv.as_slice());
+        let view = points.view();
+        let mut full = ParetoOrder::default();
+        if ParetoSorter::with_algorithm(algorithm).order_into(view, cv, &mut full).is_err() {
+            return Ok(()); // the errors are those of `ranking_into` (tested above)
+        }
+        let from = (from_fraction * n as f64) as usize;
+        let mut sorter = ParetoSorter::with_algorithm(algorithm);
+        let mut tail = ParetoRanking::default();
+        sorter.ranking_tail_into(view, cv, from, &mut tail).unwrap();
+        prop_assert_eq!(&tail.first_front, &full.fronts.first().to_vec());
+        let start = from.min(n);
+        prop_assert_eq!(&tail.order[start..], &full.order[start..]);
+        for &i in &full.order[start..] {
+            prop_assert_eq!(tail.rank[i], full.rank[i]);
+        }
+        for (position, (&t, &f)) in tail.order.iter().zip(&full.order).enumerate() {
+            prop_assert_eq!(full.fronts.rank()[t], full.fronts.rank()[f], "position {}", position);
+            prop_assert_eq!(tail.rank[t], position + 1);
+        }
+        // The reused sorter then gives the full ranking again.
+        let mut again = ParetoRanking::default();
+        sorter.ranking_into(view, cv, &mut again).unwrap();
+        prop_assert_eq!(&again.order, &full.order);
+    }
+
     #[test]
     fn order_is_fronts_then_crowding_then_index((points, cv) in constrained_points(1..=5, 40)) {
         let o = pareto_order(points.view(), None).unwrap();
