@@ -564,6 +564,12 @@ fn fly_round<H: Hierarchy + ?Sized, const D: usize>(
     // The surviving pigeons in index order, `(rank, X_i^{Nc-1})`, and the
     // doomed (already deleted from the rows) left out by each loop.
     let pigeons = || ranks.iter().zip(previous_positions.chunks_exact(d));
+    let mut step5 = Retention {
+        p,
+        bounds,
+        candidate,
+        evaluator,
+    };
     if shape.constrained {
         let mut kept = rows
             .positions
@@ -585,20 +591,7 @@ fn fly_round<H: Hierarchy + ?Sized, const D: usize>(
             };
             flight.update(rank, previous, next, velocity, &mut global_best, rng);
             evaluated += 1;
-            evaluate_and_retain(
-                p,
-                bounds,
-                previous,
-                next,
-                OldState {
-                    objectives,
-                    violation,
-                    fresh,
-                },
-                candidate,
-                evaluator,
-                rng,
-            )?;
+            step5.run(previous, next, (objectives, violation, fresh), rng)?;
         }
         return Ok(false);
     }
@@ -639,20 +632,7 @@ fn fly_round<H: Hierarchy + ?Sized, const D: usize>(
             break;
         };
         evaluated += 1;
-        evaluate_and_retain(
-            p,
-            bounds,
-            previous,
-            next,
-            OldState {
-                objectives,
-                violation,
-                fresh,
-            },
-            candidate,
-            evaluator,
-            rng,
-        )?;
+        step5.run(previous, next, (objectives, violation, fresh), rng)?;
     }
     Ok(false)
 }
@@ -743,50 +723,53 @@ impl<'a, H: Hierarchy + ?Sized> Flight<'a, H> {
     }
 }
 
-/// A surviving pigeon's retained state: its objectives, violation and
-/// archive flag (rows of the compacted buffers).
-struct OldState<'r> {
-    objectives: &'r mut [f64],
-    violation: &'r mut f64,
-    fresh: &'r mut bool,
+/// Step 5 (seed §5 Step 7) of a round: what the evaluations and the
+/// greedy retention use.
+struct Retention<'r, 'e> {
+    p: &'r MpioParams,
+    bounds: &'r Bounds,
+    /// The candidate's objective values.
+    candidate: &'r mut [f64],
+    evaluator: &'r mut Evaluator<'e>,
 }
 
-/// Step 5 (seed §5 Step 7) for one updated pigeon: evaluates `next`,
-/// re-creates it while infeasible, and keeps the new state or, by greedy
-/// retention, the old one (`previous` and `old`).
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn evaluate_and_retain(
-    p: &MpioParams,
-    bounds: &Bounds,
-    previous: &[f64],
-    next: &mut [f64],
-    old: OldState<'_>,
-    candidate: &mut [f64],
-    evaluator: &mut Evaluator<'_>,
-    rng: &mut LoftRng,
-) -> Result<(), EvaluationError> {
-    let mut violation = evaluator.evaluate_to(next, candidate)?;
-    // (A feasible candidate is never re-created: skip the call.)
-    if violation > 0.0 {
-        violation = recreate_while_infeasible(
-            next,
-            candidate,
-            violation,
-            p.recreation_limit,
-            |x| sample_box(rng, bounds.lower(), bounds.upper(), x),
-            |x, f| evaluator.evaluate_recreation_to(x, f),
-        )?
-        .0;
+impl Retention<'_, '_> {
+    /// Evaluates the updated pigeon `next`, re-creates it while infeasible,
+    /// and keeps the new state or, by greedy retention, the old one
+    /// (`previous` and `(objectives, violation, archive flag)`, rows of the
+    /// compacted buffers).
+    #[inline(always)]
+    fn run(
+        &mut self,
+        previous: &[f64],
+        next: &mut [f64],
+        (old_objectives, old_violation, fresh): (&mut [f64], &mut f64, &mut bool),
+        rng: &mut LoftRng,
+    ) -> Result<(), EvaluationError> {
+        let (candidate, bounds) = (&mut *self.candidate, self.bounds);
+        let mut violation = self.evaluator.evaluate_to(next, candidate)?;
+        // (A feasible candidate is never re-created: skip the call.)
+        if violation > 0.0 {
+            let evaluator = &mut *self.evaluator;
+            violation = recreate_while_infeasible(
+                next,
+                candidate,
+                violation,
+                self.p.recreation_limit,
+                |x| sample_box(rng, bounds.lower(), bounds.upper(), x),
+                |x, f| evaluator.evaluate_recreation_to(x, f),
+            )?
+            .0;
+        }
+        if keeps_old_state(old_objectives, *old_violation, candidate, violation) {
+            copy_row(next, previous);
+        } else {
+            copy_short_row(old_objectives, candidate);
+            *old_violation = violation;
+            *fresh = true;
+        }
+        Ok(())
     }
-    if keeps_old_state(old.objectives, *old.violation, candidate, violation) {
-        copy_row(next, previous);
-    } else {
-        copy_short_row(old.objectives, candidate);
-        *old.violation = violation;
-        *old.fresh = true;
-    }
-    Ok(())
 }
 
 /// A follower's update by the hierarchy's rule, out of the leaders' way:

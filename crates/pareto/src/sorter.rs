@@ -283,14 +283,7 @@ impl ParetoSorter {
         violations: Option<&[f64]>,
         out: &mut ParetoOrder,
     ) -> Result<(), ParetoError> {
-        let (n, m) = (objectives.len(), objectives.objectives());
-        if m == 2
-            && n <= SMALL_2D_MAX
-            && self.algorithm.resolve(m, n) == SortAlgorithm::SmallSweep2d
-        {
-            if let Some(cv) = violations {
-                check_violations(cv, n)?;
-            }
+        if self.takes_fused_small_path(objectives, violations)? {
             self.order_small_2d(objectives, violations, out);
             return Ok(());
         }
@@ -402,14 +395,7 @@ impl ParetoSorter {
         from: usize,
         out: &mut ParetoRanking,
     ) -> Result<(), ParetoError> {
-        let (n, m) = (objectives.len(), objectives.objectives());
-        if m == 2
-            && n <= SMALL_2D_MAX
-            && self.algorithm.resolve(m, n) == SortAlgorithm::SmallSweep2d
-        {
-            if let Some(cv) = violations {
-                check_violations(cv, n)?;
-            }
+        if self.takes_fused_small_path(objectives, violations)? {
             self.ranking_small_2d(objectives, violations, from, out);
             return Ok(());
         }
@@ -426,6 +412,30 @@ impl ParetoSorter {
         }
         self.full_order = full;
         result
+    }
+
+    /// Whether `order_into` and `ranking_tail_into` take the fused small
+    /// two-objective path ([LP9]): two objectives, at most 64 points and an
+    /// algorithm that resolves to the small sweep; the violations are
+    /// checked then (the other paths check them themselves).
+    ///
+    /// # Errors
+    /// [`ParetoError::ViolationCount`], [`ParetoError::BadViolation`].
+    #[inline]
+    fn takes_fused_small_path(
+        &self,
+        objectives: ObjectiveMatrix<'_>,
+        violations: Option<&[f64]>,
+    ) -> Result<bool, ParetoError> {
+        let (n, m) = (objectives.len(), objectives.objectives());
+        if m != 2 || n > SMALL_2D_MAX || self.algorithm.resolve(m, n) != SortAlgorithm::SmallSweep2d
+        {
+            return Ok(false);
+        }
+        if let Some(cv) = violations {
+            check_violations(cv, n)?;
+        }
+        Ok(true)
     }
 
     /// [`Self::ranking_into`] for two objectives with the small sweep
