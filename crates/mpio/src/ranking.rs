@@ -5,10 +5,11 @@ use loft_core::{EvaluationError, Problem};
 use loft_pareto::{ObjectiveMatrix, ParetoError, ParetoRanking, ParetoSorter};
 
 /// Ranks `N_0^i` (1-based), the rank order and the first front `S1` of the
-/// current population, recomputed by [`Ranking::sort`] without allocating
-/// once the buffers have grown to the population's size. Only these three
-/// are computed ([`ParetoSorter::ranking_into`]: no other fronts' lists, no
-/// crowding vector), with the values `ParetoSorter::order_into` gives them.
+/// current population, recomputed by [`Ranking::sort`] (or
+/// [`Ranking::sort_tail`]) without allocating once the buffers have grown to
+/// the population's size. Only these three are computed
+/// ([`ParetoSorter::ranking_tail_into`]: no other fronts' lists, no crowding
+/// vector), with the values `ParetoSorter::order_into` gives them.
 #[derive(Debug, Clone, Default)]
 pub struct Ranking {
     sorter: ParetoSorter,

@@ -49,8 +49,9 @@ impl Default for Buckets {
 impl Buckets {
     /// The bucket pass's first half for `n <= 64` items (`value(j)`: item
     /// `j`'s value, between `low` and `high`): assigns each item to one of
-    /// `n` buckets by interpolating its value between `low` (bucket 0) and
-    /// `high` (bucket `n - 1`), and sets each bucket's first slot. Then
+    /// `2n` buckets ([`BUCKETS_PER_ITEM`] per item) by interpolating its
+    /// value between `low` (bucket 0) and `high` (bucket `2n - 1`), and sets
+    /// each bucket's first slot. Then
     /// [`Self::slot`] gives each item its place. `false` (nothing done) if
     /// there are fewer than [`BUCKET_MIN`] items (the pass costs more than
     /// it saves) or the values do not spread over a finite, positive range.
@@ -77,7 +78,7 @@ impl Buckets {
         let Self { bucket, counts } = self;
         counts.fill(0);
         for (j, b) in bucket[..n].iter_mut().enumerate() {
-            // `(v - low) * scale` lies in `[0, n - 1]` up to rounding, `-0.0`
+            // `(v - low) * scale` lies in `[0, 2n - 1]` up to rounding, `-0.0`
             // included; the mask only spares the bounds check.
             let k =
                 (((value(j) - low) * scale + ROUND).to_bits() & MANTISSA) as usize & BUCKET_MASK;
