@@ -20,6 +20,14 @@
 //! Table 2 gives `58 + Σ_{k=1}^{19} (58 - 2k) = 780` base evaluations and 20
 //! final pigeons, both lines of Eq. 27.
 //!
+//! Two schedules of Steps 3-5 give the same results (see `fly_round`):
+//! for a problem with constraints each pigeon is updated, then evaluated
+//! and retained, as above; without constraints (no re-creation can draw in
+//! between) all survivors are updated first, then all are evaluated and
+//! retained. When no survivor is a follower, Step 1 orders only the fronts
+//! from rank `N - N_d` on by crowding distance: the round reads nothing else
+//! of the order (`Ranking::sort_tail`).
+//!
 //! The doomed pigeons are deleted lazily: they are neither updated nor
 //! evaluated. Since they hold the worst ranks, no follower learns from them,
 //! so the result equals "update everybody, then delete the worst pre-update
@@ -326,11 +334,8 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
         // which pigeons are doomed (the ranks above `N - N_d`) and the first
         // front, so the order within the fronts before them is not needed.
         let survivors = n - p.reduction;
-        let exact_from = if hierarchy.leaders(n) >= survivors {
-            survivors
-        } else {
-            0
-        };
+        let leaders = hierarchy.leaders(n);
+        let exact_from = if leaders >= survivors { survivors } else { 0 };
         ranking.sort_tail(
             problem,
             &objectives[..n * m],
@@ -375,7 +380,7 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
         delete_rows(fresh, 1, n, doomed);
         // Steps 3-5.
         let round = Round {
-            leaders: hierarchy.leaders(n),
+            leaders,
             survivors,
             coefficients: LeaderCoefficients::at(
                 nc,
@@ -540,7 +545,6 @@ fn fly_round<H: Hierarchy + ?Sized, const D: usize>(
         p,
         hierarchy,
         round,
-        shape,
         global_best_per_pigeon: p.global_best_draw == GlobalBestDraw::PerPigeon,
         archive_len: round.archive_decisions.len() / d,
         // Every per-dimension slice cut to `d` once, for the leaders' flights.
@@ -642,7 +646,6 @@ struct Flight<'a, H: ?Sized> {
     p: &'a MpioParams,
     hierarchy: &'a H,
     round: &'a Round<'a>,
-    shape: &'a Shape<'a>,
     global_best_per_pigeon: bool,
     archive_len: usize,
     limits: FlightLimits<'a>,
@@ -715,10 +718,10 @@ impl<'a, H: Hierarchy + ?Sized> Flight<'a, H> {
             );
             clamp_velocity(
                 velocity,
-                self.shape.velocity_lower,
-                self.shape.velocity_upper,
+                self.limits.velocity_lower,
+                self.limits.velocity_upper,
             );
-            advance_position(previous, velocity, self.shape.bounds, next);
+            advance_position(previous, velocity, self.follower_view.bounds, next);
         }
     }
 }
@@ -1104,36 +1107,24 @@ mod tests {
     /// and without a budget stop.
     #[test]
     fn dimension_specialised_rounds_equal_the_generic_round() {
-        for draws in [RandomDraws::PerPigeon, RandomDraws::PerDimension] {
-            for per_pigeon_best in [false, true] {
-                for evaluations_allowed in [u64::MAX, 10, 6] {
-                    let case = Case {
-                        dimension: 5,
-                        draws,
-                        per_pigeon_best,
-                        constrained_problem: true,
-                        interleaved: true,
-                        evaluations_allowed,
-                    };
-                    let generic = one_round::<0>(case);
-                    assert_eq!(generic.counts.base, evaluations_allowed.min(10));
-                    assert_eq!(generic.out_of_budget, evaluations_allowed < 10);
-                    assert!(
-                        generic.counts.recreations > 0,
-                        "the round re-creates some pigeons"
-                    );
-                    assert!(
-                        generic.fresh.iter().any(|&f| f) && generic.fresh.iter().any(|&f| !f),
-                        "some pigeons move, some are not"
-                    );
-                    assert_eq!(one_round::<5>(case), generic);
-                    let one = Case {
-                        dimension: 1,
-                        ..case
-                    };
-                    assert_eq!(one_round::<1>(one), one_round::<0>(one));
-                }
-            }
+        for case in interleaved_cases(true, &[u64::MAX, 10, 6]) {
+            let generic = one_round::<0>(case);
+            assert_eq!(generic.counts.base, case.evaluations_allowed.min(10));
+            assert_eq!(generic.out_of_budget, case.evaluations_allowed < 10);
+            assert!(
+                generic.counts.recreations > 0,
+                "the round re-creates some pigeons"
+            );
+            assert!(
+                generic.fresh.iter().any(|&f| f) && generic.fresh.iter().any(|&f| !f),
+                "some pigeons move, some are not"
+            );
+            assert_eq!(one_round::<5>(case), generic);
+            let one = Case {
+                dimension: 1,
+                ..case
+            };
+            assert_eq!(one_round::<1>(one), one_round::<0>(one));
         }
     }
 
@@ -1143,33 +1134,42 @@ mod tests {
     /// position is read before it is written.
     #[test]
     fn the_two_pass_round_equals_the_interleaved_round() {
+        for case in interleaved_cases(false, &[u64::MAX, 10, 6, 0]) {
+            let interleaved = one_round::<5>(case);
+            assert_eq!(interleaved.counts.base, case.evaluations_allowed.min(10));
+            assert_eq!(interleaved.counts.recreations, 0);
+            assert!(interleaved
+                .positions
+                .iter()
+                .all(|&x| !f64::from_bits(x).is_nan()));
+            let two_pass = Case {
+                interleaved: false,
+                ..case
+            };
+            assert_eq!(one_round::<5>(two_pass), interleaved);
+            assert_eq!(one_round::<0>(two_pass), interleaved);
+        }
+    }
+
+    /// Interleaved rounds of dimension 5 for every draw option and each of
+    /// the `budgets`.
+    fn interleaved_cases(constrained_problem: bool, budgets: &[u64]) -> Vec<Case> {
+        let mut cases = Vec::new();
         for draws in [RandomDraws::PerPigeon, RandomDraws::PerDimension] {
             for per_pigeon_best in [false, true] {
-                for evaluations_allowed in [u64::MAX, 10, 6, 0] {
-                    let case = Case {
+                for &evaluations_allowed in budgets {
+                    cases.push(Case {
                         dimension: 5,
                         draws,
                         per_pigeon_best,
-                        constrained_problem: false,
+                        constrained_problem,
                         interleaved: true,
                         evaluations_allowed,
-                    };
-                    let interleaved = one_round::<5>(case);
-                    assert_eq!(interleaved.counts.base, evaluations_allowed.min(10));
-                    assert_eq!(interleaved.counts.recreations, 0);
-                    assert!(interleaved
-                        .positions
-                        .iter()
-                        .all(|&x| !f64::from_bits(x).is_nan()));
-                    let two_pass = Case {
-                        interleaved: false,
-                        ..case
-                    };
-                    assert_eq!(one_round::<5>(two_pass), interleaved);
-                    assert_eq!(one_round::<0>(two_pass), interleaved);
+                    });
                 }
             }
         }
+        cases
     }
 
     #[test]
