@@ -3,32 +3,14 @@
 
 mod common;
 
-use common::{bnh, half_feasible, parse_evaluation_log, Logged};
+use common::{bnh, half_feasible, parse_evaluation_log, survivors, Logged};
 use loft_core::{
     Bounds, Budget, FnProblem, FnProblemWithConstraints, NoopObserver, Optimizer, Problem,
-    RecordingObserver, Snapshot,
+    RecordingObserver,
 };
 use loft_mpio::{recreate_while_infeasible, BasicMpio, GlobalBestDraw, MpioParams, RandomDraws};
-use loft_pareto::{constrained_dominates, pareto_order, ObjectiveMatrix};
+use loft_pareto::constrained_dominates;
 use proptest::prelude::*;
-
-/// For consecutive views, the index in the previous view of each pigeon of
-/// the next one: the survivors (ranks <= n - N_d on the previous view's
-/// Pareto sorting scheme) in index order.
-fn survivors(
-    previous: &Snapshot,
-    objectives: usize,
-    reduction: usize,
-    constrained: bool,
-) -> Vec<usize> {
-    let order = pareto_order(
-        ObjectiveMatrix::new(&previous.objective_values, objectives).unwrap(),
-        constrained.then_some(previous.violations.as_slice()),
-    )
-    .unwrap();
-    let n = previous.violations.len();
-    (0..n).filter(|&i| order.rank[i] <= n - reduction).collect()
-}
 
 fn params_strategy() -> impl Strategy<Value = MpioParams> {
     (

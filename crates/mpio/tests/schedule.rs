@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{bnh, zdt1};
+use common::{bnh, survivors, zdt1};
 use loft_core::{
     Budget, CountingProblem, NoopObserver, OptimizeError, Optimizer, RecordingObserver,
 };
@@ -113,12 +113,8 @@ fn an_evaluation_cap_stops_mid_round_exactly_at_the_cap() {
     // the other 18 keep their state of round 2. The survivors are round 2's
     // pigeons without the two worst of its Pareto sorting scheme.
     let before = &views.snapshots[1];
-    let order = loft_pareto::pareto_order(
-        loft_pareto::ObjectiveMatrix::new(&before.objective_values, 2).unwrap(),
-        None,
-    )
-    .unwrap();
-    let survivors: Vec<usize> = (0..56).filter(|i| !order.order[54..].contains(i)).collect();
+    let survivors = survivors(before, 2, 2, false);
+    assert_eq!(survivors.len(), 54);
     let row = |v: &[f64], i: usize, w: usize| v[i * w..(i + 1) * w].to_vec();
     let after = &out.population;
     for (k, &i) in survivors.iter().enumerate().skip(36) {

@@ -5,8 +5,9 @@
 use std::sync::Mutex;
 
 use loft_core::{
-    Bounds, Evaluation, EvaluationError, FnProblem, FnProblemWithConstraints, Problem,
+    Bounds, Evaluation, EvaluationError, FnProblem, FnProblemWithConstraints, Problem, Snapshot,
 };
+use loft_pareto::{pareto_order, ObjectiveMatrix};
 
 /// ZDT1 with `n` variables (Pareto set: x_2.. = 0; front f2 = 1 - sqrt(f1)).
 pub fn zdt1(n: usize) -> impl Problem {
@@ -104,4 +105,22 @@ pub fn parse_evaluation_log(log: &[f64], initial: usize, limit: usize) -> (u64, 
         }
     }
     (base, recreations)
+}
+
+/// For consecutive views, the index in the previous view of each pigeon of
+/// the next one: the survivors (ranks <= n - N_d on the previous view's
+/// Pareto sorting scheme) in index order.
+pub fn survivors(
+    previous: &Snapshot,
+    objectives: usize,
+    reduction: usize,
+    constrained: bool,
+) -> Vec<usize> {
+    let order = pareto_order(
+        ObjectiveMatrix::new(&previous.objective_values, objectives).unwrap(),
+        constrained.then_some(previous.violations.as_slice()),
+    )
+    .unwrap();
+    let n = previous.violations.len();
+    (0..n).filter(|&i| order.rank[i] <= n - reduction).collect()
 }
