@@ -104,6 +104,20 @@ pub fn keeps_old_state(
 mod tests {
     use super::*;
 
+    /// Values whose differences overflow (`±MAX`), are subnormal or zero of
+    /// either sign, or NaN (equal infinities).
+    const EDGES: [f64; 9] = [
+        f64::MAX,
+        -f64::MAX,
+        f64::MIN_POSITIVE,
+        5e-324,
+        -5e-324,
+        0.0,
+        -0.0,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
+
     proptest::proptest! {
         /// The two-objective shortcut is constrained domination, for any
         /// values (NaN, infinities, signed zeros and equal values included).
@@ -113,10 +127,18 @@ mod tests {
             b in proptest::array::uniform2(proptest::num::f64::ANY),
             small in proptest::array::uniform4(-1i8..=1),
             cv in proptest::array::uniform2(proptest::prop_oneof![proptest::strategy::Just(0.0), 0.0f64..1.0]),
+            edge in proptest::array::uniform4(0usize..EDGES.len()),
         ) {
-            // Many ties: half the cases use values from {-1, 0, 1}.
+            // Many ties: a third of the cases use values from {-1, 0, 1};
+            // another third the values where a difference overflows,
+            // underflows to a subnormal, or is NaN.
             let tie = |i: usize| f64::from(small[i]);
-            for (old, new) in [(a, b), ([tie(0), tie(1)], [tie(2), tie(3)])] {
+            let e = |i: usize| EDGES[edge[i]];
+            for (old, new) in [
+                (a, b),
+                ([tie(0), tie(1)], [tie(2), tie(3)]),
+                ([e(0), e(1)], [e(2), e(3)]),
+            ] {
                 proptest::prop_assert_eq!(
                     keeps_old_state(&old, cv[0], &new, cv[1]),
                     constrained_dominates(&old, cv[0], &new, cv[1])
