@@ -643,7 +643,8 @@ mod tests {
         ev.evaluate_recreation_to(&[0.3], &mut f).unwrap(); // recreation 1
         ev.evaluate_recreation(&[0.4], &mut e).unwrap(); // recreation 2
         ev.evaluate_to(&[0.1, 0.1], &mut f).unwrap_err(); // wrong length: not counted
-                                                          // The problem's own failure and a non-finite value are evaluations.
+
+        // The problem's own failure and a non-finite value are evaluations.
         assert!(matches!(
             ev.evaluate_to(&[0.95], &mut f),
             Err(EvaluationError::Failed { .. })

@@ -9,7 +9,8 @@ use loft_pareto::{ObjectiveMatrix, ParetoError, ParetoRanking, ParetoSorter};
 /// [`Ranking::sort_tail`]) without allocating once the buffers have grown to
 /// the population's size. Only these three are computed
 /// ([`ParetoSorter::ranking_tail_into`]: no other fronts' lists, no crowding
-/// vector), with the values `ParetoSorter::order_into` gives them.
+/// vector), with the values `ParetoSorter::order_into` gives them (after
+/// `sort_tail`, from its rank on).
 #[derive(Debug, Clone, Default)]
 pub struct Ranking {
     sorter: ParetoSorter,
