@@ -96,6 +96,9 @@ macro_rules! forward_benchmark_problem {
             fn true_hypervolume_at(&self, reference: &[f64]) -> Option<f64> {
                 self.0.true_hypervolume_at(reference)
             }
+            fn true_hypervolume(&self) -> Option<f64> {
+                self.0.true_hypervolume()
+            }
             fn ideal_point(&self) -> Vec<f64> {
                 self.0.ideal_point()
             }
