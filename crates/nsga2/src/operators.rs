@@ -23,7 +23,8 @@ pub const SBX_EPSILON: f64 = 1e-14;
 pub const SBX_VARIABLE_PROBABILITY: f64 = 0.5;
 
 /// The powers of a distribution index `η` that the operators need,
-/// precomputed once per operator call.
+/// precomputed once per operator call (once per run for the Deb flavour's
+/// `_indexed` operators).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct DistributionIndex {
     /// `η + 1`.
