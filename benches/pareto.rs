@@ -174,6 +174,15 @@ fn crowding(c: &mut Criterion) {
     }
 }
 
+/// Calls `call` with the view of each two-objective population in turn,
+/// made in the loop (an optimizer makes its view, with its finiteness check,
+/// every round).
+fn each_view(populations: &[Vec<f64>], mut call: impl FnMut(ObjectiveMatrix<'_>)) {
+    for data in populations {
+        call(ObjectiveMatrix::new(data, 2).expect("finite"));
+    }
+}
+
 /// An NSGA-II run at the paper's size: ~40 sorts (fronts + crowding + order)
 /// of 40 points, two objectives.
 fn inner_loop(c: &mut Criterion) {
@@ -186,43 +195,39 @@ fn inner_loop(c: &mut Criterion) {
     let mut order = ParetoOrder::default();
     group.bench_function("sorter_order_into", |b| {
         b.iter(|| {
-            for data in &populations {
-                let view = ObjectiveMatrix::new(data, 2).expect("finite");
+            each_view(&populations, |view| {
                 sorter
                     .order_into(view, Some(&violations), &mut order)
                     .expect("valid");
                 black_box(order.order[0]);
-            }
+            })
         })
     });
     let mut fronts = Fronts::default();
     group.bench_function("sorter_sort_into", |b| {
         b.iter(|| {
-            for data in &populations {
-                let view = ObjectiveMatrix::new(data, 2).expect("finite");
+            each_view(&populations, |view| {
                 sorter.sort_into(view, None, &mut fronts).expect("valid");
                 black_box(fronts.len());
-            }
+            })
         })
     });
     group.bench_function("pareto_order_fresh", |b| {
         b.iter(|| {
-            for data in &populations {
-                let view = ObjectiveMatrix::new(data, 2).expect("finite");
+            each_view(&populations, |view| {
                 black_box(pareto_order(view, Some(&violations)).expect("valid").order[0]);
-            }
+            })
         })
     });
     group.bench_function("deb_fast_sort", |b| {
         b.iter(|| {
-            for data in &populations {
-                let view = ObjectiveMatrix::new(data, 2).expect("finite");
+            each_view(&populations, |view| {
                 black_box(
                     try_non_dominated_sort(view, SortAlgorithm::DebFast)
                         .expect("valid")
                         .len(),
                 );
-            }
+            })
         })
     });
     group.finish();
@@ -301,11 +306,10 @@ fn order_variants(
         let mut order = ParetoOrder::default();
         group.bench_function(BenchmarkId::new(format!("{case}/{name}"), n), |b| {
             b.iter(|| {
-                for data in populations {
-                    let view = ObjectiveMatrix::new(data, 2).expect("finite");
+                each_view(populations, |view| {
                     sorter.order_into(view, None, &mut order).expect("valid");
                     black_box(order.order[0]);
-                }
+                })
             })
         });
     }
@@ -313,13 +317,12 @@ fn order_variants(
     let mut ranking = ParetoRanking::default();
     group.bench_function(BenchmarkId::new(format!("{case}/ranking"), n), |b| {
         b.iter(|| {
-            for data in populations {
-                let view = ObjectiveMatrix::new(data, 2).expect("finite");
+            each_view(populations, |view| {
                 sorter
                     .ranking_into(view, None, &mut ranking)
                     .expect("valid");
                 black_box(ranking.order[0]);
-            }
+            })
         })
     });
 }
@@ -342,19 +345,28 @@ fn archive(c: &mut Criterion) {
         for (name, capacity) in [("unbounded", None), ("bounded100", Some(100))] {
             group.bench_function(BenchmarkId::new(name, format!("m{m}")), |b| {
                 b.iter(|| {
-                    let mut a = match capacity {
+                    let archive = match capacity {
                         Some(cap) => Archive::bounded(1, m, cap),
                         None => Archive::new(1, m),
                     };
-                    for (i, f) in candidates.chunks_exact(m).enumerate() {
-                        a.insert(&[i as f64], f, 0.0);
-                    }
-                    black_box(a.len())
+                    black_box(offer_all(archive, &candidates))
                 })
             });
         }
     }
     group.finish();
+}
+
+/// Inserts the rows of `candidates` (feasible; decision `[i]` for row `i`)
+/// into `archive`, in order; returns the archive's final size.
+fn offer_all(mut archive: Archive, candidates: &[f64]) -> usize {
+    for (i, f) in candidates
+        .chunks_exact(archive.objective_count())
+        .enumerate()
+    {
+        archive.insert(&[i as f64], f, 0.0);
+    }
+    archive.len()
 }
 
 /// `n` two-objective candidates converging to the ZDT1 front
@@ -380,13 +392,7 @@ fn archive_converging(c: &mut Criterion) {
     let n = 2_000;
     let candidates = converging_2d(n, 11);
     group.bench_function(BenchmarkId::new("unbounded", n), |b| {
-        b.iter(|| {
-            let mut a = Archive::new(1, 2);
-            for (i, f) in candidates.chunks_exact(2).enumerate() {
-                a.insert(&[i as f64], f, 0.0);
-            }
-            black_box(a.len())
-        })
+        b.iter(|| black_box(offer_all(Archive::new(1, 2), &candidates)))
     });
     group.finish();
 }
