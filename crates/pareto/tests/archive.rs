@@ -37,13 +37,7 @@ fn reference_bounded(points: &PointSet, cv: &[f64], capacity: usize) -> Vec<usiz
         if members.len() > capacity {
             // Crowding over all members (point index order = insertion order here).
             let d = reference_crowding(points, &members, false);
-            let mut worst = 0;
-            for i in 1..d.len() {
-                if d[i] <= d[worst] {
-                    worst = i;
-                }
-            }
-            members.remove(worst);
+            members.remove(truncation_victim(&d));
         }
     }
     members

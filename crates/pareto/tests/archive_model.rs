@@ -9,7 +9,7 @@
 
 mod common;
 
-use common::{reference_crowding, PointSet};
+use common::{reference_crowding, truncation_victim, PointSet};
 use loft_core::rng_from_seed;
 use loft_pareto::{constrained_dominates, Archive, Insertion, ObjectiveMatrix};
 use proptest::prelude::*;
@@ -58,13 +58,7 @@ impl Model {
                 };
                 let all: Vec<usize> = (0..self.members.len()).collect();
                 let d = reference_crowding(&points, &all, false);
-                let mut worst = 0;
-                for i in 1..d.len() {
-                    if d[i] <= d[worst] {
-                        worst = i;
-                    }
-                }
-                self.members.remove(worst);
+                self.members.remove(truncation_victim(&d));
             }
         }
         Insertion::Added

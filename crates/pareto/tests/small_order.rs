@@ -237,9 +237,9 @@ proptest! {
     }
 }
 
-/// Every number of fronts from 1 to 64 (a front per layer, shuffled), so
-/// both front searches of the sweep (the linear scan up to 16 fronts, the
-/// binary search above) and the boundary between them are taken.
+/// Every number of fronts from 1 to 64 (a front per layer, shuffled): the
+/// sweep's peeling from a single pass up to one pass per point, and the
+/// fused order over as many fronts.
 #[test]
 fn every_number_of_fronts_up_to_64() {
     use rand::seq::SliceRandom;

@@ -237,3 +237,15 @@ pub fn reference_crowding(points: &PointSet, front: &[usize], deb_c: bool) -> Ve
     }
     d
 }
+
+/// The member a bounded archive evicts, given every member's crowding
+/// distance in storage order: the smallest distance, the newest on ties.
+pub fn truncation_victim(distances: &[f64]) -> usize {
+    let mut worst = 0;
+    for i in 1..distances.len() {
+        if distances[i] <= distances[worst] {
+            worst = i;
+        }
+    }
+    worst
+}
