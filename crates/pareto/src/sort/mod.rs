@@ -21,7 +21,8 @@ const ENS_NDT_FROM: usize = 400;
 /// Which non-dominated sorting algorithm to run. All give the same [`Fronts`]
 /// (the property tests check every one against [`SortAlgorithm::DebFast`]).
 ///
-/// The fast algorithms share one preparation: the objective values become
+/// The fast algorithms (but [`SmallSweep2d`](Self::SmallSweep2d), which
+/// sorts the `f64` values themselves) share one preparation: the objective values become
 /// order-preserving integer keys (`-0.0 == 0.0`), the points are sorted
 /// lexicographically (radix sort on the first objective above 512 points), and
 /// exact duplicates are merged (they share a front, as in Deb's sort, where
