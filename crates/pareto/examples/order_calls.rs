@@ -34,6 +34,10 @@ fn population(kind: &str, n: usize, seed: u64) -> Vec<f64> {
 fn main() {
     let mut args = std::env::args().skip(1);
     let mode = args.next().unwrap_or_else(|| "order".into());
+    assert!(
+        ["order", "ranking", "sort"].contains(&mode.as_str()),
+        "unknown mode {mode}: order, ranking or sort"
+    );
     let kind = args.next().unwrap_or_else(|| "uniform".into());
     let n: usize = args
         .next()
