@@ -75,7 +75,11 @@ impl Optimizer for ConstantWeights {
         let cv = evaluator.evaluate_to(&x, &mut f)?;
         let mut population = Population::with_capacity(d, m, 1);
         population.push(&x, &f, cv);
-        observe(observer, &evaluator, &population, 1);
+        observer.observe(&IterationView::of_population(
+            1,
+            evaluator.counts(),
+            &population,
+        ));
         Ok(Outcome {
             population,
             first_front: vec![0],
@@ -154,7 +158,11 @@ impl Optimizer for RandomSearch {
             let cv = evaluator.evaluate_to(&x, &mut f)?;
             population.push(&x, &f, cv);
         }
-        observe(observer, &evaluator, &population, 1);
+        observer.observe(&IterationView::of_population(
+            1,
+            evaluator.counts(),
+            &population,
+        ));
         Ok(Outcome {
             first_front: constrained_first_front(&population),
             population,
@@ -162,19 +170,6 @@ impl Optimizer for RandomSearch {
             iterations: 1,
         })
     }
-}
-
-fn observe(
-    observer: &mut dyn Observer,
-    evaluator: &Evaluator<'_>,
-    population: &Population,
-    iteration: u64,
-) {
-    observer.observe(&IterationView::of_population(
-        iteration,
-        evaluator.counts(),
-        population,
-    ));
 }
 
 /// The first front under Deb's constrained domination (feasible beats infeasible,
