@@ -1,6 +1,5 @@
 //! Helpers shared by the command-line tests: running the `loft` binary and
 //! checking its one-line errors.
-#![allow(dead_code)]
 
 use std::io::Write;
 use std::path::Path;
