@@ -21,7 +21,7 @@ struct Progress {
 
 impl Observer for Progress {
     fn observe(&mut self, view: &IterationView<'_>) {
-        if view.iteration % self.every == 0 {
+        if view.iteration.is_multiple_of(self.every) {
             let hv =
                 hypervolume(view.objective_values, view.objectives, &[1.0, 1.0]).unwrap_or(0.0);
             println!(

@@ -3,6 +3,7 @@
 //!
 //! `loft` with no arguments runs `loft paper`. See `docs/cli.md`.
 
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -10,7 +11,7 @@ use clap::{Args, Parser, Subcommand};
 use loft::harness::commands::{self, FlyOptions, PaperOptions, SnapshotOptions};
 use loft::harness::generic::GenericConfig;
 use loft::harness::snapshot::SnapshotConfig;
-use loft::harness::{Algorithm, RunOptions};
+use loft::harness::{Algorithm, Overwrite, RunOptions};
 
 /// Multi-objective pigeon-inspired optimization and UAV flocking among
 /// obstacles (Qiu & Duan): the paper's comparison, experiments and tools.
@@ -68,6 +69,7 @@ impl From<RunArgs> for RunOptions {
 /// `Parser` as well as `Args`: `loft` with no arguments parses an empty
 /// `paper` command line, so its defaults live only in the attributes below.
 #[derive(Parser, Debug)]
+#[command(allow_negative_numbers = true)]
 struct PaperArgs {
     /// Flights per controller.
     #[arg(long, default_value_t = 20)]
@@ -92,11 +94,15 @@ struct PaperArgs {
     /// Experiment seed.
     #[arg(long, default_value_t = 2024)]
     seed: u64,
+    /// Replace the output folder even if it holds files loft did not write.
+    #[arg(long)]
+    force: bool,
     #[command(flatten)]
     run: RunArgs,
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 struct FlyArgs {
     /// Controller: hmpio, mpio, nsga2 or constant.
     #[arg(long, default_value = "hmpio")]
@@ -118,9 +124,13 @@ struct FlyArgs {
         allow_negative_numbers = true
     )]
     jitter: f64,
+    /// Replace the output folder even if it holds files loft did not write.
+    #[arg(long)]
+    force: bool,
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 struct CompareArgs {
     /// Benchmark problems, comma-separated (see `loft list`).
     #[arg(long, default_value = "zdt1,dtlz2")]
@@ -149,14 +159,22 @@ struct CompareArgs {
     /// Output folder [default: out/<name>].
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Replace the output folder even if it holds files loft did not write.
+    #[arg(long)]
+    force: bool,
     #[command(flatten)]
     run: RunArgs,
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 struct SnapshotArgs {
     /// Decision times (s) at which the reference flight is frozen, comma-separated.
-    #[arg(long, default_value = "2.5,7.5,12.5,17.5,22.5,27.5")]
+    #[arg(
+        long,
+        default_value = "2.5,7.5,12.5,17.5,22.5,27.5",
+        allow_hyphen_values = true
+    )]
     times: String,
     /// Runs per (problem, algorithm).
     #[arg(long, default_value_t = 20)]
@@ -179,6 +197,9 @@ struct SnapshotArgs {
     /// Output folder [default: out/snapshot].
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Replace the output folder even if it holds files loft did not write.
+    #[arg(long)]
+    force: bool,
     #[command(flatten)]
     run: RunArgs,
 }
@@ -193,8 +214,8 @@ struct FileArg {
 struct HvArgs {
     /// CSV file of objective vectors (`-` = stdin).
     file: String,
-    /// Reference point, comma-separated (e.g. 1.1,1.1).
-    #[arg(long = "ref", value_name = "POINT")]
+    /// Reference point, comma-separated (e.g. 1.1,1.1 or -1,-1).
+    #[arg(long = "ref", value_name = "POINT", allow_hyphen_values = true)]
     reference: Option<String>,
     /// Use this benchmark problem's reference point instead.
     #[arg(long)]
@@ -202,6 +223,7 @@ struct HvArgs {
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 struct IgdArgs {
     /// CSV file of objective vectors (`-` = stdin).
     file: String,
@@ -228,6 +250,7 @@ fn run(command: Command) -> Result<String, loft::harness::HarnessError> {
             jitter: a.jitter,
             algorithms: Algorithm::parse_list(&a.algorithms)?,
             experiment_seed: a.seed,
+            overwrite: overwrite(a.force),
             run: a.run.into(),
         }),
         Command::Fly(a) => commands::fly(&FlyOptions {
@@ -236,6 +259,7 @@ fn run(command: Command) -> Result<String, loft::harness::HarnessError> {
             scenario: a.scenario,
             out: a.out,
             jitter: a.jitter,
+            overwrite: overwrite(a.force),
         }),
         Command::Compare(a) => commands::compare(&commands::CompareOptions {
             config: GenericConfig {
@@ -254,6 +278,7 @@ fn run(command: Command) -> Result<String, loft::harness::HarnessError> {
                 experiment_seed: a.seed,
             },
             out: a.out,
+            overwrite: overwrite(a.force),
             run: a.run.into(),
         }),
         Command::Snapshot(a) => commands::snapshot(&SnapshotOptions {
@@ -268,6 +293,7 @@ fn run(command: Command) -> Result<String, loft::harness::HarnessError> {
             },
             scenario: a.scenario,
             out: a.out,
+            overwrite: overwrite(a.force),
             run: a.run.into(),
         }),
         Command::Rank(f) => commands::rank(&f.file),
@@ -289,6 +315,49 @@ fn run(command: Command) -> Result<String, loft::harness::HarnessError> {
     }
 }
 
+fn overwrite(force: bool) -> Overwrite {
+    if force {
+        Overwrite::Force
+    } else {
+        Overwrite::LoftOnly
+    }
+}
+
+impl Command {
+    /// The `--threads` flag of the commands that have one.
+    fn threads(&self) -> Option<usize> {
+        match self {
+            Command::Paper(a) => a.run.threads,
+            Command::Compare(a) => a.run.threads,
+            Command::Snapshot(a) => a.run.threads,
+            _ => None,
+        }
+    }
+}
+
+/// One line on stderr. A failed write is ignored: there is nowhere left to
+/// report it, and a message must never turn into a panic.
+fn message(line: &str) {
+    let _ = writeln!(std::io::stderr().lock(), "{line}");
+}
+
+/// Prints a command's output. A closed pipe (`loft rank big.csv | head -1`)
+/// ends quietly, as with any Unix filter; any other failure is an error.
+fn print_output(text: &str) -> ExitCode {
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            message(&format!("error: cannot write to stdout: {e}"));
+            ExitCode::from(2)
+        }
+    }
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -296,8 +365,7 @@ fn main() -> ExitCode {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
                 // Help and version go to stdout with exit code 0.
-                let _ = e.print();
-                return ExitCode::SUCCESS;
+                return print_output(&e.render().to_string());
             }
             // One line: clap's first line ("error: ...") without usage and tips.
             let rendered = e.render().to_string();
@@ -306,20 +374,37 @@ fn main() -> ExitCode {
                 .find(|l| !l.trim().is_empty())
                 .unwrap_or("error: invalid arguments")
                 .trim_end();
-            eprintln!("{line} (see `loft --help`)");
+            message(&format!("{line} (see `loft --help`)"));
             return ExitCode::from(2);
         }
     };
-    let command = cli
-        .command
-        .unwrap_or_else(|| Command::Paper(PaperArgs::parse_from(["loft"])));
-    match run(command) {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
-        }
+    let command = cli.command.unwrap_or_else(|| {
+        message(
+            "loft: no command given, so running `loft paper` (the paper's comparison, a few minutes); `loft --help` lists the commands",
+        );
+        Command::Paper(PaperArgs::parse_from(["loft"]))
+    });
+    // Cheap checks before any work: the thread count (flag or
+    // RAYON_NUM_THREADS) also sizes rayon's global pool, which flights use.
+    let threads = match RunOptions::from_threads(command.threads()).thread_count() {
+        Ok(n) => n,
         Err(e) => {
-            eprintln!("error: {e}");
+            message(&format!("error: {e}"));
+            return ExitCode::from(2);
+        }
+    };
+    let _ = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build_global();
+    if let Err(e) = loft::harness::install_interrupt_cleanup() {
+        message(&format!(
+            "loft: warning: {e}; an interrupted run may leave a staging folder"
+        ));
+    }
+    match run(command) {
+        Ok(text) => print_output(&text),
+        Err(e) => {
+            message(&format!("error: {e}"));
             ExitCode::from(2)
         }
     }

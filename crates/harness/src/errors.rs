@@ -157,6 +157,31 @@ pub enum HarnessError {
         /// The operating system's reason.
         message: String,
     },
+    /// An output folder that loft will not replace (a user's files, a file,
+    /// a symbolic link).
+    #[error("refusing to write {path}: {reason}")]
+    OutputRefused {
+        /// The output folder.
+        path: String,
+        /// Why, and what to do instead.
+        reason: String,
+    },
+    /// An output folder that another process is writing now.
+    #[error("{path} is being written by another loft process; wait for it to finish or choose another --out")]
+    OutputBusy {
+        /// The output folder.
+        path: String,
+    },
+    /// A name from a file or a flag that cannot name an output folder.
+    #[error("invalid {what} `{value}` as an output folder name: {reason}")]
+    InvalidName {
+        /// Where the name came from (e.g. `--name`).
+        what: String,
+        /// The name, with control characters escaped.
+        value: String,
+        /// The rule it breaks.
+        reason: String,
+    },
     /// A statistics routine that rejected its input.
     #[error(transparent)]
     Stats(#[from] StatsError),

@@ -50,7 +50,7 @@ fn the_report_has_every_file_table_and_figure() {
     let results = run_flocking(&config(2, 0.0), RunOptions::quiet_with_threads(2)).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let target = dir.path().join("tiny");
-    let folder = OutputFolder::begin(&target).unwrap();
+    let folder = OutputFolder::begin(&target, loft_harness::Overwrite::LoftOnly).unwrap();
     let printed = write_flocking_report(&results, &folder).unwrap();
     folder.commit().unwrap();
     assert!(printed.contains("Equal budgets (Eq. 27)"));

@@ -75,7 +75,7 @@ fn the_generic_report_is_complete() {
     let results = run_generic(&config(), RunOptions::quiet_with_threads(2)).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let target = dir.path().join("small");
-    let folder = OutputFolder::begin(&target).unwrap();
+    let folder = OutputFolder::begin(&target, loft_harness::Overwrite::LoftOnly).unwrap();
     let printed = write_generic_report(&results, &folder).unwrap();
     folder.commit().unwrap();
     assert!(printed.contains("Equal budgets (Eq. 27)"));

@@ -54,7 +54,7 @@ fn every_algorithm_solves_the_same_frozen_problems_and_scores_are_consistent() {
 
     let dir = tempfile::tempdir().unwrap();
     let target = dir.path().join("snap");
-    let folder = OutputFolder::begin(&target).unwrap();
+    let folder = OutputFolder::begin(&target, loft_harness::Overwrite::LoftOnly).unwrap();
     write_snapshot_report(&results, &folder).unwrap();
     folder.commit().unwrap();
     let (_, rows) = parse_csv(&std::fs::read_to_string(target.join("runs.csv")).unwrap());

@@ -8,7 +8,7 @@ pub(crate) fn check_points(data: &[f64], objectives: usize, which: &'static str)
     if objectives == 0 {
         return Err(IndicatorError::NoObjectives);
     }
-    if data.len() % objectives != 0 {
+    if !data.len().is_multiple_of(objectives) {
         return Err(IndicatorError::RaggedInput {
             which,
             len: data.len(),

@@ -197,7 +197,7 @@ impl Nsga2Params {
         }
         let mating_pool = match self.flavor {
             Nsga2Flavor::Deb => {
-                if self.population % 2 != 0 {
+                if !self.population.is_multiple_of(2) {
                     return Err(Nsga2Error::OddPopulation {
                         population: self.population,
                     });

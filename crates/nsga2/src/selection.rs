@@ -114,7 +114,7 @@ pub(crate) fn for_each_deb_pair<S: ?Sized>(
     mut pair: impl FnMut(&mut S, usize, usize, usize),
 ) {
     let n = a1.len();
-    debug_assert!(n % 2 == 0 && a2.len() == n);
+    debug_assert!(n.is_multiple_of(2) && a2.len() == n);
     let mut next_pair = 0;
     let mut i = 0;
     while i + 4 <= n {

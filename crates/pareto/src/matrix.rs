@@ -32,7 +32,7 @@ impl<'a> ObjectiveMatrix<'a> {
         if objectives == 0 {
             return Err(ParetoError::NoObjectives);
         }
-        if data.len() % objectives != 0 {
+        if !data.len().is_multiple_of(objectives) {
             return Err(ParetoError::RaggedMatrix {
                 len: data.len(),
                 objectives,

@@ -260,8 +260,8 @@ fn rastrigin_like_g(distance: &[f64]) -> f64 {
 /// Volume of the unit ball in `m` dimensions, `π^{m/2} / Γ(m/2 + 1)`.
 fn unit_ball_volume(m: usize) -> f64 {
     // Γ(m/2 + 1) by the recursion Γ(x + 1) = x Γ(x) from Γ(1) = 1 or Γ(1/2) = √π.
-    let mut gamma = if m % 2 == 0 { 1.0 } else { PI.sqrt() };
-    let mut x = if m % 2 == 0 { 1.0 } else { 0.5 };
+    let mut gamma = if m.is_multiple_of(2) { 1.0 } else { PI.sqrt() };
+    let mut x = if m.is_multiple_of(2) { 1.0 } else { 0.5 };
     while x < m as f64 / 2.0 + 1.0 - 1e-9 {
         gamma *= x;
         x += 1.0;

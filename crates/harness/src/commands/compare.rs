@@ -1,10 +1,10 @@
 //! `loft compare`: the generic experiment.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use crate::errors::Result;
 use crate::generic::{prepare_generic, run_generic, GenericConfig};
-use crate::output::OutputFolder;
+use crate::output::{default_folder, replaced_note, OutputFolder, Overwrite};
 use crate::report::write_generic_report;
 use crate::runner::RunOptions;
 
@@ -16,6 +16,8 @@ pub struct CompareOptions {
     pub config: GenericConfig,
     /// Output folder (default `out/<name>`).
     pub out: Option<PathBuf>,
+    /// What may be replaced at the output folder.
+    pub overwrite: Overwrite,
     /// Threads and progress.
     pub run: RunOptions,
 }
@@ -25,18 +27,20 @@ pub struct CompareOptions {
 /// # Errors
 /// Option, problem, optimizer and output errors (nothing written on error).
 pub fn compare(options: &CompareOptions) -> Result<String> {
+    options.run.thread_count()?;
     let config = &options.config;
     prepare_generic(config)?;
-    let target = options
-        .out
-        .clone()
-        .unwrap_or_else(|| Path::new("out").join(&config.name));
-    let folder = OutputFolder::begin(&target)?;
+    let target = match &options.out {
+        Some(out) => out.clone(),
+        None => default_folder("--name", &config.name)?,
+    };
+    let folder = OutputFolder::begin(&target, options.overwrite)?;
     let results = run_generic(config, options.run)?;
     let summary = write_generic_report(&results, &folder)?;
-    let written = folder.commit()?;
+    let (written, replaced) = folder.commit()?;
     Ok(format!(
-        "{summary}\nWrote {}/ (summary.md, runs.csv, curves.csv, fronts, figures).\n",
-        written.display()
+        "{summary}\nWrote {}/ (summary.md, runs.csv, curves.csv, fronts, figures){}.\n",
+        written.display(),
+        replaced_note(replaced)
     ))
 }

@@ -7,7 +7,7 @@ use loft_flock::Scenario;
 use crate::algorithms::Algorithm;
 use crate::errors::{HarnessError, Result};
 use crate::flocking::{check_flocking, fly_once, FlockingConfig, FlockingResults};
-use crate::output::OutputFolder;
+use crate::output::{default_folder, replaced_note, OutputFolder, Overwrite};
 use crate::report::{csv_number, statistic_value, CsvWriter};
 use crate::report::{
     metric_label, write_flight_figures, write_flocking_report, write_snapshot_report,
@@ -50,6 +50,8 @@ pub struct PaperOptions {
     pub algorithms: Vec<Algorithm>,
     /// Experiment seed (default 2024).
     pub experiment_seed: u64,
+    /// What may be replaced at the output folder (default: only loft's own output).
+    pub overwrite: Overwrite,
     /// Threads and progress.
     pub run: RunOptions,
 }
@@ -64,6 +66,7 @@ impl Default for PaperOptions {
             jitter: 0.0,
             algorithms: paper.algorithms,
             experiment_seed: paper.experiment_seed,
+            overwrite: Overwrite::default(),
             run: RunOptions::default(),
         }
     }
@@ -75,6 +78,7 @@ impl Default for PaperOptions {
 /// # Errors
 /// Scenario, option, flight and output errors (nothing is written on error).
 pub fn paper(options: &PaperOptions) -> Result<String> {
+    options.run.thread_count()?;
     let (scenario, source) = load_scenario(options.scenario.as_deref())?;
     let name = if options.scenario.is_some() {
         scenario.name.clone()
@@ -91,20 +95,21 @@ pub fn paper(options: &PaperOptions) -> Result<String> {
         jitter: options.jitter,
     };
     check_flocking(&config)?;
-    let target = options
-        .out
-        .clone()
-        .unwrap_or_else(|| Path::new("out").join(&name));
-    let folder = OutputFolder::begin(&target)?;
+    let target = match &options.out {
+        Some(out) => out.clone(),
+        None => default_folder("scenario field `name`", &name)?,
+    };
+    let folder = OutputFolder::begin(&target, options.overwrite)?;
     let results = crate::flocking::run_flocking(&config, options.run)?;
     let report_clock = std::time::Instant::now();
     let summary = write_flocking_report(&results, &folder)?;
-    let written = folder.commit()?;
+    let (written, replaced) = folder.commit()?;
     Ok(format!(
-        "{summary}\nWall time: flights {:.1} s, report {:.1} s.\nWrote {}/ (summary.md, runs.csv, figures, flight logs).\n",
+        "{summary}\nWall time: flights {:.1} s, report {:.1} s.\nWrote {}/ (summary.md, runs.csv, figures, flight logs){}.\n",
         results.wall_seconds,
         report_clock.elapsed().as_secs_f64(),
-        written.display()
+        written.display(),
+        replaced_note(replaced)
     ))
 }
 
@@ -122,6 +127,8 @@ pub struct FlyOptions {
     pub out: Option<PathBuf>,
     /// Initial-position jitter σ (m), drawn from the flight's seed.
     pub jitter: f64,
+    /// What may be replaced at the output folder.
+    pub overwrite: Overwrite,
 }
 
 /// `loft fly`: one flight; writes `flight.csv` (the step log), `metrics.csv`,
@@ -141,11 +148,11 @@ pub fn fly(options: &FlyOptions) -> Result<String> {
         jitter: options.jitter,
     };
     let budget = check_flocking(&config)?;
-    let target = options
-        .out
-        .clone()
-        .unwrap_or_else(|| Path::new("out").join(&config.name));
-    let folder = OutputFolder::begin(&target)?;
+    let target = match &options.out {
+        Some(out) => out.clone(),
+        None => default_folder("fly folder name", &config.name)?,
+    };
+    let folder = OutputFolder::begin(&target, options.overwrite)?;
     let started = std::time::Instant::now();
     let run = fly_once(
         &config.scenario,
@@ -193,10 +200,11 @@ pub fn fly(options: &FlyOptions) -> Result<String> {
         wall_seconds: started.elapsed().as_secs_f64(),
     };
     write_flight_figures(&results, &folder)?;
-    let written = folder.commit()?;
+    let (written, replaced) = folder.commit()?;
     printed.push_str(&format!(
-        "\nWrote {}/ (flight.csv, metrics.csv, metrics.json, figures).\n",
-        written.display()
+        "\nWrote {}/ (flight.csv, metrics.csv, metrics.json, figures){}.\n",
+        written.display(),
+        replaced_note(replaced)
     ));
     Ok(printed)
 }
@@ -210,6 +218,8 @@ pub struct SnapshotOptions {
     pub scenario: Option<PathBuf>,
     /// Output folder (default `out/snapshot`).
     pub out: Option<PathBuf>,
+    /// What may be replaced at the output folder.
+    pub overwrite: Overwrite,
     /// Threads and progress.
     pub run: RunOptions,
 }
@@ -219,22 +229,24 @@ pub struct SnapshotOptions {
 /// # Errors
 /// Scenario, option, optimizer and output errors.
 pub fn snapshot(options: &SnapshotOptions) -> Result<String> {
+    options.run.thread_count()?;
     let (scenario, source) = load_scenario(options.scenario.as_deref())?;
     let config = SnapshotConfig {
         scenario,
         scenario_source: source,
         ..options.config.clone()
     };
-    let target = options
-        .out
-        .clone()
-        .unwrap_or_else(|| Path::new("out").join(&config.name));
-    let folder = OutputFolder::begin(&target)?;
+    let target = match &options.out {
+        Some(out) => out.clone(),
+        None => default_folder("snapshot name", &config.name)?,
+    };
+    let folder = OutputFolder::begin(&target, options.overwrite)?;
     let results = run_snapshot(&config, options.run)?;
     let summary = write_snapshot_report(&results, &folder)?;
-    let written = folder.commit()?;
+    let (written, replaced) = folder.commit()?;
     Ok(format!(
-        "{summary}\nWrote {}/ (summary.md, runs.csv, fronts, figures).\n",
-        written.display()
+        "{summary}\nWrote {}/ (summary.md, runs.csv, fronts, figures){}.\n",
+        written.display(),
+        replaced_note(replaced)
     ))
 }
