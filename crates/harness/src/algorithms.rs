@@ -79,18 +79,24 @@ impl Algorithm {
             })
     }
 
-    /// Parses a comma-separated list (duplicates removed, order kept).
+    /// Parses a comma-separated list, in order. A name given twice is an
+    /// error, as a problem given twice to `--problems` is.
     ///
     /// # Errors
     /// [`HarnessError::UnknownAlgorithm`] for the first unknown name, and
-    /// [`HarnessError::InvalidOption`] for an empty list.
+    /// [`HarnessError::InvalidOption`] for a duplicate or an empty list.
     pub fn parse_list(text: &str) -> Result<Vec<Self>> {
         let mut list = Vec::new();
         for name in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
             let a = Self::parse(name)?;
-            if !list.contains(&a) {
-                list.push(a);
+            if list.contains(&a) {
+                return Err(HarnessError::InvalidOption {
+                    option: "--algorithms".into(),
+                    value: text.into(),
+                    reason: format!("`{a}` is named twice; name each algorithm once"),
+                });
             }
+            list.push(a);
         }
         if list.is_empty() {
             return Err(HarnessError::InvalidOption {
@@ -268,9 +274,13 @@ mod tests {
             "unknown algorithm `pso` (known: hmpio, mpio, nsga2, constant)"
         );
         assert_eq!(
-            Algorithm::parse_list("nsga2, mpio,nsga2").unwrap(),
+            Algorithm::parse_list("nsga2, mpio").unwrap(),
             vec![Algorithm::Nsga2, Algorithm::Mpio]
         );
+        let e = Algorithm::parse_list("nsga2, mpio,NSGA2")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`nsga2` is named twice"), "{e}");
         assert!(Algorithm::parse_list(" , ").is_err());
     }
 

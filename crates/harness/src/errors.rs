@@ -105,6 +105,16 @@ pub enum HarnessError {
         /// Why it is rejected.
         reason: String,
     },
+    /// Two options that exclude each other.
+    #[error("{first} and {second} cannot be given together: {reason}")]
+    ConflictingOptions {
+        /// One option.
+        first: String,
+        /// The other.
+        second: String,
+        /// What to give instead.
+        reason: String,
+    },
     /// A required option that was not given.
     #[error("missing {option}: {reason}")]
     MissingOption {

@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::algorithms::{Algorithm, EqualBudget};
 use crate::errors::{HarnessError, Result};
+use crate::limits::check_memory;
 use crate::runner::{run_indexed, RunOptions};
 
 /// Stream index of the initial-position jitter.
@@ -167,12 +168,30 @@ pub fn check_flocking(config: &FlockingConfig) -> Result<EqualBudget> {
         });
     }
     validate_scenario(&config.scenario, &config.scenario_source)?;
+    let flights = config.algorithms.len() as u128 * config.seeds as u128;
+    check_memory(
+        "--seeds",
+        &config.seeds.to_string(),
+        &format!("{flights} flights of {}", config.scenario.name),
+        flights.saturating_mul(flight_bytes(&config.scenario)),
+    )?;
     jittered_scenario(&config.scenario, config.jitter, 0)?;
     checked_budget(
         &config.scenario,
         &config.scenario_source,
         &config.algorithms,
     )
+}
+
+/// Rough bytes of one flight's results as an experiment keeps them: a step
+/// record per UAV and control step with its weights and detected obstacles.
+pub(crate) fn flight_bytes(scenario: &Scenario) -> u128 {
+    let uavs = scenario.uavs.len() as u128;
+    let records = (scenario.steps() as u128 + 1) * uavs;
+    let per_record = std::mem::size_of::<loft_flock::StepRecord>() as u128
+        + 8 * uavs
+        + 8 * scenario.obstacles.len() as u128;
+    records.saturating_mul(per_record)
 }
 
 /// [`Scenario::validate`] with the error naming where the scenario came from.

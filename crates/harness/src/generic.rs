@@ -17,6 +17,7 @@ use crate::algorithms::{Algorithm, EqualBudget};
 use crate::commands::benchmark_problem;
 use crate::errors::{HarnessError, Result};
 use crate::fronts::feasible_front;
+use crate::limits::{check_memory, matrix_bytes};
 use crate::runner::{run_indexed, RunOptions};
 
 /// Configuration of a generic experiment.
@@ -166,19 +167,32 @@ impl PreparedProblem {
     /// Looks `name` up and samples its true front.
     ///
     /// # Errors
-    /// [`HarnessError::UnknownProblem`].
+    /// [`HarnessError::UnknownProblem`]; [`HarnessError::InvalidOption`]
+    /// naming `--front-points` if the sample would not fit in memory.
     pub fn new(name: &str, front_points: usize) -> Result<Self> {
         let problem = benchmark_problem(name)?;
+        check_memory(
+            "--front-points",
+            &front_points.to_string(),
+            &format!("the true-front sample of {}", problem.name()),
+            true_front_bytes(front_points as u128, problem.objectives() as u128),
+        )?;
+        Ok(Self::from_problem(problem, front_points))
+    }
+
+    /// `problem` with its true front sampled at `front_points` points (unchecked:
+    /// see [`true_front_bytes`]).
+    fn from_problem(problem: Box<dyn BenchmarkProblem>, front_points: usize) -> Self {
         let true_front = problem.true_front(front_points.max(1));
         let reference_point = problem.reference_point();
         let true_hypervolume = problem.true_hypervolume();
-        Ok(Self {
+        Self {
             name: problem.name().to_string(),
             problem,
             true_front,
             reference_point,
             true_hypervolume,
-        })
+        }
     }
 
     /// Number of objectives.
@@ -272,43 +286,140 @@ pub struct GenericResults {
     pub wall_seconds: f64,
 }
 
-/// Checks a configuration and prepares its problems.
+/// Checks a configuration and prepares its problems. Cheap checks come
+/// first (counts, names, duplicates, the population), then the memory the
+/// experiment would need (true-front samples, the working populations, the
+/// results kept for the report), and only then are the true fronts sampled.
 ///
 /// # Errors
-/// [`HarnessError::InvalidOption`] (no seeds, no problems, the constant
-/// baseline, a budget too small), [`HarnessError::UnknownProblem`].
+/// [`HarnessError::InvalidOption`] naming the flag (no seeds, no problems, a
+/// duplicate, the constant baseline, a population or budget that does not
+/// fit, sizes beyond the available memory), [`HarnessError::UnknownProblem`].
 pub fn prepare_generic(config: &GenericConfig) -> Result<(EqualBudget, Vec<PreparedProblem>)> {
+    let invalid = |option: &str, value: String, reason: &str| HarnessError::InvalidOption {
+        option: option.into(),
+        value,
+        reason: reason.into(),
+    };
     if config.seeds == 0 {
-        return Err(HarnessError::InvalidOption {
-            option: "--seeds".into(),
-            value: "0".into(),
-            reason: "at least one seed is needed".into(),
-        });
+        return Err(invalid(
+            "--seeds",
+            "0".into(),
+            "at least one seed is needed",
+        ));
     }
     if config.problems.is_empty() {
-        return Err(HarnessError::InvalidOption {
-            option: "--problems".into(),
-            value: String::new(),
-            reason: "name at least one problem".into(),
-        });
+        return Err(invalid(
+            "--problems",
+            String::new(),
+            "name at least one problem",
+        ));
     }
     if config.front_points == 0 {
-        return Err(HarnessError::InvalidOption {
-            option: "--front-points".into(),
-            value: "0".into(),
-            reason: "the true front needs at least one point".into(),
-        });
+        return Err(invalid(
+            "--front-points",
+            "0".into(),
+            "the true front needs at least one point",
+        ));
+    }
+    if config.final_population == 0 {
+        return Err(invalid(
+            "--population",
+            "0".into(),
+            "at least one survivor is needed",
+        ));
+    }
+    if config.algorithms.contains(&Algorithm::Nsga2) && !config.final_population.is_multiple_of(2) {
+        return Err(invalid(
+            "--population",
+            config.final_population.to_string(),
+            "NSGA-II pairs its parents, so its population (= the MPIOs' final population) must be even",
+        ));
+    }
+    let problems = config
+        .problems
+        .iter()
+        .map(|name| benchmark_problem(name))
+        .collect::<Result<Vec<_>>>()?;
+    for (i, p) in problems.iter().enumerate() {
+        if let Some(j) = problems[..i].iter().position(|q| q.name() == p.name()) {
+            return Err(invalid(
+                "--problems",
+                config.problems.join(","),
+                &format!(
+                    "`{}` and `{}` are the same problem ({}); name each problem once",
+                    config.problems[j],
+                    config.problems[i],
+                    p.name()
+                ),
+            ));
+        }
     }
     let budget = EqualBudget::for_evaluations(config.evaluations, config.final_population)?;
     for &a in &config.algorithms {
         budget.optimizer(a)?;
     }
-    let problems = config
-        .problems
-        .iter()
-        .map(|name| PreparedProblem::new(name, config.front_points))
-        .collect::<Result<Vec<_>>>()?;
+    check_generic_memory(config, &budget, &problems)?;
+    let problems = problems
+        .into_iter()
+        .map(|problem| PreparedProblem::from_problem(problem, config.front_points))
+        .collect();
     Ok((budget, problems))
+}
+
+/// The memory checks of [`prepare_generic`], each blaming the flag whose
+/// value drives it.
+fn check_generic_memory(
+    config: &GenericConfig,
+    budget: &EqualBudget,
+    problems: &[Box<dyn BenchmarkProblem>],
+) -> Result<()> {
+    let points = config.front_points as u128;
+    for (name, p) in config.problems.iter().zip(problems) {
+        let m = p.objectives() as u128;
+        let (option, value) = if m > points {
+            ("--problems", name.clone())
+        } else {
+            ("--front-points", config.front_points.to_string())
+        };
+        check_memory(
+            option,
+            &value,
+            &format!("the true-front sample of {}", p.name()),
+            true_front_bytes(points, m),
+        )?;
+    }
+    let widest = problems
+        .iter()
+        .map(|p| (p.dimension() + p.objectives()) as u128)
+        .max()
+        .unwrap_or(0);
+    let threads = RunOptions::default().thread_count().unwrap_or(1) as u128;
+    let population = budget.mpio_population.max(2 * budget.final_population) as u128;
+    check_memory(
+        "--evaluations",
+        &config.evaluations.to_string(),
+        &format!(
+            "{threads} working population(s) of {population} (the MPIO schedule sized for the budget)"
+        ),
+        threads.saturating_mul(matrix_bytes(population, widest + 4, 4)),
+    )?;
+    let runs = problems.len() as u128 * config.algorithms.len() as u128 * config.seeds as u128;
+    let per_run = matrix_bytes(budget.final_population as u128, widest, 1)
+        + 24 * budget.mpio_iterations.max(1) as u128
+        + 512;
+    check_memory(
+        "--seeds",
+        &config.seeds.to_string(),
+        &format!("the results of {runs} runs"),
+        runs.saturating_mul(per_run),
+    )
+}
+
+/// Rough bytes of sampling a true front of `points` points in `m`
+/// objectives (a sample of at least the `m` corners, and a working copy).
+pub(crate) fn true_front_bytes(points: u128, m: u128) -> u128 {
+    matrix_bytes(points.max(m), m, 2)
 }
 
 /// Runs a generic experiment.

@@ -10,6 +10,7 @@ mod errors;
 pub mod flocking;
 mod fronts;
 pub mod generic;
+mod limits;
 mod output;
 pub mod plots;
 mod point_tools;
@@ -22,10 +23,11 @@ pub mod stats;
 pub use algorithms::{Algorithm, EqualBudget};
 pub use errors::{HarnessError, Result, StatsError};
 pub use fronts::feasible_front;
+pub use limits::available_memory;
 pub use output::{
     check_folder_name, default_folder, install_interrupt_cleanup, remove_active_staging,
     OutputFolder, Overwrite, Replaced, MANIFEST_FILE,
 };
 pub use point_tools::{crowding_per_point, first_front_rows, front_numbers};
-pub use points_csv::{parse_points, read_points, PointSet};
+pub use points_csv::{parse_point_bytes, parse_points, read_points, PointSet};
 pub use runner::{resolve_threads, run_indexed, RunOptions, MAX_THREADS_PER_CORE};

@@ -29,6 +29,7 @@ use crate::algorithms::{Algorithm, EqualBudget};
 use crate::errors::{HarnessError, Result};
 use crate::flocking::{checked_budget, flight_controller, fly_once, validate_scenario};
 use crate::fronts::feasible_front;
+use crate::limits::{check_memory, matrix_bytes};
 use crate::runner::{run_indexed, RunOptions};
 
 /// Stream index of the long reference runs.
@@ -192,6 +193,43 @@ struct RawRun {
     recreations: u64,
 }
 
+/// Largest `--reference-multiplier`: the long reference runs' cost grows
+/// linearly with it, and beyond this the experiment takes days.
+pub const MAX_REFERENCE_MULTIPLIER: u64 = 10_000;
+
+/// Base evaluations of each long reference run: `reference_multiplier` × the
+/// equal budget, checked to be representable and to give a modified-MPIO
+/// schedule whose population fits in memory.
+fn reference_evaluations(config: &SnapshotConfig, budget: &EqualBudget) -> Result<u64> {
+    let value = config.reference_multiplier.to_string();
+    let evaluations = budget
+        .base_evaluations
+        .checked_mul(config.reference_multiplier)
+        .ok_or_else(|| {
+            bad(
+                "--reference-multiplier",
+                value.clone(),
+                &format!(
+                    "{} × {} base evaluations does not fit in 64 bits",
+                    config.reference_multiplier, budget.base_evaluations
+                ),
+            )
+        })?;
+    let schedule = ModifiedMpioParams::for_budget(evaluations, 100)
+        .map_err(|e| bad("--reference-multiplier", value.clone(), &e.to_string()))?;
+    let variables = config.scenario.uavs.len() as u128;
+    check_memory(
+        "--reference-multiplier",
+        &value,
+        &format!(
+            "the long reference runs' population of {} pigeons",
+            schedule.shared.population
+        ),
+        matrix_bytes(schedule.shared.population as u128, variables + 8, 4),
+    )?;
+    Ok(evaluations)
+}
+
 fn solve(
     optimizer: &dyn Optimizer,
     budget: Budget,
@@ -229,13 +267,15 @@ fn solve(
     })
 }
 
-/// Runs a decision-snapshot experiment.
+/// Checks a decision-snapshot configuration before anything is flown: the
+/// counts, the times, the scenario, the budget and the long reference runs.
+/// Returns the equal budget and the decision steps of `times`.
 ///
 /// # Errors
 /// [`HarnessError::InvalidOption`] (no times, a time that is not a decision
-/// time of the flight, no repeats, multiplier 0), flight and optimizer errors.
-pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<SnapshotResults> {
-    let started = Instant::now();
+/// time of the flight, no repeats, a multiplier out of range), scenario and
+/// optimizer-configuration errors.
+pub fn check_snapshot(config: &SnapshotConfig) -> Result<(EqualBudget, Vec<usize>)> {
     if config.repeats == 0 {
         return Err(bad(
             "--repeats",
@@ -250,11 +290,16 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
             "name at least one decision time",
         ));
     }
-    if config.reference_multiplier == 0 {
+    if config.reference_multiplier == 0 || config.reference_multiplier > MAX_REFERENCE_MULTIPLIER {
         return Err(bad(
             "--reference-multiplier",
-            "0".into(),
-            "must be at least 1",
+            config.reference_multiplier.to_string(),
+            &format!(
+                "must be between 1 and {MAX_REFERENCE_MULTIPLIER} (each of the 4 long runs per \
+                 problem costs the multiplier × the equal budget: at the limit, {:.1} million \
+                 evaluations per run for the paper's budget of 780, hours in all)",
+                (MAX_REFERENCE_MULTIPLIER * 780) as f64 / 1e6
+            ),
         ));
     }
     if config.algorithms.is_empty() {
@@ -270,6 +315,7 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
         &config.scenario_source,
         &config.algorithms,
     )?;
+    reference_evaluations(config, &budget)?;
     let ts = config.scenario.simulation.ts;
     let steps = config.scenario.steps();
     let mut decision_steps = Vec::new();
@@ -287,6 +333,16 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
         }
         decision_steps.push(step as usize);
     }
+    Ok((budget, decision_steps))
+}
+
+/// Runs a decision-snapshot experiment.
+///
+/// # Errors
+/// As [`check_snapshot`], and flight and optimizer errors.
+pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<SnapshotResults> {
+    let started = Instant::now();
+    let (budget, decision_steps) = check_snapshot(config)?;
     // 1. The reference flight.
     let flight_seed = derive_seed(
         config.experiment_seed,
@@ -354,7 +410,7 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
         )
     })?;
     // 4. Long reference runs: NSGA-II and the modified MPIO, two seeds each.
-    let reference_evaluations = budget.base_evaluations * config.reference_multiplier;
+    let reference_evaluations = reference_evaluations(config, &budget)?;
     let long_nsga2 =
         Nsga2::new(Nsga2Params::new().population(100)).map_err(|e| HarnessError::Optimizer {
             algorithm: "nsga2 (reference)".into(),

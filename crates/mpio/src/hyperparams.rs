@@ -182,10 +182,21 @@ impl MpioParams {
     /// parameters that fail [`check`](Self::check) it counts each round's
     /// population as at least 0.
     pub fn base_evaluations(&self) -> u64 {
-        (0..self.max_iterations as u128)
-            .map(|k| (self.population as u128).saturating_sub(self.reduction as u128 * k))
-            .sum::<u128>()
-            .min(u64::MAX as u128) as u64
+        // Closed form of sum_{k < Nc_max} max(0, N - N_d k): the first m terms
+        // are positive, m = min(Nc_max, ceil(N / N_d)). A loop over the rounds
+        // would take seconds for the schedules of huge budgets.
+        let (n, d, rounds) = (
+            self.population as u128,
+            self.reduction as u128,
+            self.max_iterations as u128,
+        );
+        let positive = if d == 0 {
+            rounds
+        } else {
+            rounds.min(n.div_ceil(d))
+        };
+        let total = positive * n - d * positive * positive.saturating_sub(1) / 2;
+        total.min(u64::MAX as u128) as u64
     }
 
     /// The final population `N - N_d (Nc_max - 1)` (Eq. 27, second line), or

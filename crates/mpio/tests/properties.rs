@@ -236,3 +236,38 @@ impl<P: Problem> LoggedProblem for Logged<P> {
         self.violations.lock().unwrap().clone()
     }
 }
+
+proptest! {
+    /// The closed form of Eq. 27's first line is the sum over the rounds,
+    /// also for schedules that exhaust the population (terms clamped at 0).
+    #[test]
+    fn base_evaluations_is_the_sum_over_the_rounds(
+        population in 0usize..500,
+        reduction in 0usize..40,
+        max_iterations in 0usize..200,
+    ) {
+        let p = MpioParams { population, reduction, max_iterations, ..MpioParams::paper() };
+        let summed: u64 = (0..max_iterations)
+            .map(|k| population.saturating_sub(reduction * k) as u64)
+            .sum();
+        prop_assert_eq!(p.base_evaluations(), summed);
+    }
+}
+
+/// A budget near `u64::MAX` is sized at once (the schedule of Eq. 27 in
+/// closed form), never by a loop over its billions of rounds.
+#[test]
+fn the_largest_budget_is_sized_without_iterating_over_rounds() {
+    let p = MpioParams::for_budget(u64::MAX, 100).unwrap();
+    assert!(p.base_evaluations() <= u64::MAX);
+    assert_eq!(p.final_population(), Some(100));
+    // One more round would not fit in the budget (the sizing is tight):
+    // (K + 2) F + N_d (K + 1)(K + 2) / 2 > E, in exact integers.
+    let (f, d, k) = (100u128, p.reduction as u128, p.max_iterations as u128 - 1);
+    assert!((k + 2) * f + d * (k + 1) * (k + 2) / 2 > u64::MAX as u128);
+    assert!((k + 1) * f + d * k * (k + 1) / 2 <= u64::MAX as u128);
+    assert_eq!(
+        p.base_evaluations() as u128,
+        (k + 1) * f + d * k * (k + 1) / 2
+    );
+}

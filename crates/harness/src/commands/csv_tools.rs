@@ -17,7 +17,7 @@ pub fn format_value(v: f64) -> String {
     } else if v == f64::NEG_INFINITY {
         "-inf".into()
     } else {
-        format!("{v}")
+        crate::report::shortest_decimal(v)
     }
 }
 
@@ -38,7 +38,15 @@ pub fn rank(file: &str) -> Result<String> {
 /// The reader's errors.
 pub fn nondominated(file: &str) -> Result<String> {
     let points = read_points(file)?;
-    let header = points.header.as_ref().map(|h| h.join(","));
+    // Header cells are echoed as CSV cells (quoted where needed), with
+    // control characters escaped so that nothing from the file reaches the
+    // terminal raw.
+    let header = points.header.as_ref().map(|h| {
+        h.iter()
+            .map(|cell| crate::report::csv_text(&cell.escape_debug().to_string()))
+            .collect::<Vec<_>>()
+            .join(",")
+    });
     let rows = first_front_rows(&points)?
         .into_iter()
         .map(|i| points.rows[i].clone());

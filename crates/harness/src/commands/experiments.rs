@@ -13,7 +13,7 @@ use crate::report::{
     metric_label, write_flight_figures, write_flocking_report, write_snapshot_report,
 };
 use crate::runner::RunOptions;
-use crate::snapshot::{run_snapshot, SnapshotConfig};
+use crate::snapshot::{check_snapshot, run_snapshot, SnapshotConfig};
 
 /// Loads a scenario file, or the embedded paper scenario for `None`.
 ///
@@ -236,6 +236,7 @@ pub fn snapshot(options: &SnapshotOptions) -> Result<String> {
         scenario_source: source,
         ..options.config.clone()
     };
+    check_snapshot(&config)?;
     let target = match &options.out {
         Some(out) => out.clone(),
         None => default_folder("snapshot name", &config.name)?,

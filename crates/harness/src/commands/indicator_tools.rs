@@ -2,6 +2,8 @@
 
 use crate::commands::csv_tools::{format_value, lines, parse_number_list};
 use crate::errors::{HarnessError, Result};
+use crate::generic::true_front_bytes;
+use crate::limits::check_memory;
 use crate::points_csv::{read_points, PointSet};
 
 fn check_columns(points: &PointSet, file: &str, expected: usize, what: &str) -> Result<()> {
@@ -49,8 +51,23 @@ pub fn benchmark_problem(name: &str) -> Result<Box<dyn loft_problems::BenchmarkP
 pub fn hv(file: &str, reference: Option<&str>, problem: Option<&str>) -> Result<String> {
     let points = read_points(file)?;
     let reference = match (reference, problem) {
-        (Some(text), _) => parse_number_list("--ref", text)?,
-        (None, Some(name)) => benchmark_problem(name)?.reference_point(),
+        (Some(text), None) => {
+            let r = parse_number_list("--ref", text)?;
+            check_columns(&points, file, r.len(), "--ref")?;
+            r
+        }
+        (None, Some(name)) => {
+            let p = benchmark_problem(name)?;
+            check_problem_columns(&points, file, p.as_ref(), name)?;
+            p.reference_point()
+        }
+        (Some(_), Some(_)) => {
+            return Err(HarnessError::ConflictingOptions {
+                first: "--ref".into(),
+                second: "--problem".into(),
+                reason: "give --ref POINT, or --problem NAME for its reference point".into(),
+            })
+        }
         (None, None) => {
             return Err(HarnessError::MissingOption {
                 option: "--ref".into(),
@@ -58,10 +75,33 @@ pub fn hv(file: &str, reference: Option<&str>, problem: Option<&str>) -> Result<
             })
         }
     };
-    check_columns(&points, file, reference.len(), "--ref")?;
     let value = loft_indicators::hypervolume(&points.values, points.objectives, &reference)
         .map_err(|e| indicator_error("hypervolume", e))?;
     Ok(lines(std::iter::once(format_value(value))))
+}
+
+/// Checks that the file has one column per objective of `problem` (given as
+/// `name` to `--problem`), before anything of the problem is computed.
+fn check_problem_columns(
+    points: &PointSet,
+    file: &str,
+    problem: &dyn loft_problems::BenchmarkProblem,
+    name: &str,
+) -> Result<()> {
+    let m = problem.objectives();
+    if points.objectives != m {
+        return Err(HarnessError::InvalidOption {
+            option: "--problem".into(),
+            value: name.into(),
+            reason: format!(
+                "{} has {m} objective{}, but {file} has {} columns",
+                problem.name(),
+                if m == 1 { "" } else { "s" },
+                points.objectives
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// Which distance indicator `loft igd` prints.
@@ -105,9 +145,23 @@ pub fn igd(
                 });
             }
             let p = benchmark_problem(name)?;
+            check_problem_columns(&points, file, p.as_ref(), name)?;
+            check_memory(
+                "--points",
+                &points_on_front.to_string(),
+                &format!("the true-front sample of {}", p.name()),
+                true_front_bytes(points_on_front as u128, p.objectives() as u128),
+            )?;
             (p.true_front(points_on_front), p.objectives())
         }
-        _ => {
+        (Some(_), Some(_)) => {
+            return Err(HarnessError::ConflictingOptions {
+                first: "--front".into(),
+                second: "--problem".into(),
+                reason: "give --front REF.csv, or --problem NAME for its true front".into(),
+            })
+        }
+        (None, None) => {
             return Err(HarnessError::MissingOption {
                 option: "--front or --problem".into(),
                 reason: "give exactly one of --front REF.csv or --problem NAME".into(),

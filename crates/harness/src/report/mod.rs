@@ -9,7 +9,7 @@ pub use tables::{
     format_number, format_p, latex_table, markdown_pairwise, markdown_table, median_iqr,
 };
 mod records;
-pub use records::{csv_number, csv_text, json_number, CsvWriter};
+pub use records::{csv_number, csv_text, json_number, shortest_decimal, CsvWriter};
 mod flight_metrics;
 mod flocking_report;
 pub use flight_metrics::{

@@ -11,6 +11,8 @@ use crate::stats::{FriedmanTest, Summary};
 /// assert_eq!(format_number(27.456), "27.46");
 /// assert_eq!(format_number(f64::INFINITY), "never");
 /// assert_eq!(format_number(0.000123), "1.23e-4");
+/// assert_eq!(format_number(2.83e200), "2.83e200");
+/// assert_eq!(format_number(-12_345_678.0), "-1.23e7");
 /// ```
 pub fn format_number(v: f64) -> String {
     if v.is_nan() {
@@ -25,6 +27,9 @@ pub fn format_number(v: f64) -> String {
     let a = v.abs();
     if a == 0.0 {
         "0".into()
+    } else if a >= 1e7 {
+        let s = format!("{v:.2e}");
+        s.replace("e0", "e")
     } else if a >= 1000.0 {
         format!("{v:.0}")
     } else if a >= 100.0 {
