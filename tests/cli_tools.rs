@@ -141,7 +141,7 @@ fn bad_options_of_the_indicator_tools() {
     );
     assert_error(
         &loft(&["igd", &file, "--problem", "dtlz2:3"], None),
-        &["reference front", "p.csv has 2 objective columns"],
+        &["invalid --problem `dtlz2:3`", "3 objectives", "p.csv has 2 columns"],
     );
     assert_error(
         &loft(&["igd", &file, "--problem", "zdt1", "--points", "0"], None),

@@ -3,8 +3,9 @@
 use crate::error::ProblemError;
 use serde::{Deserialize, Serialize};
 
-/// Per-variable bounds `[lower_j, upper_j]`, checked at construction:
-/// at least one variable, finite values, `lower_j <= upper_j`.
+/// Per-variable bounds `[lower_j, upper_j]`, checked at construction (also
+/// when deserialized): at least one variable, finite values,
+/// `lower_j <= upper_j`, and a finite width `upper_j - lower_j`.
 ///
 /// ```
 /// use loft_core::Bounds;
@@ -12,12 +13,28 @@ use serde::{Deserialize, Serialize};
 /// assert_eq!(b.len(), 2);
 /// assert_eq!(b.clamp(1, 7.0), 5.0);
 /// assert!(Bounds::new(vec![1.0], vec![0.0]).is_err());
+/// assert!(Bounds::new(vec![-f64::MAX], vec![f64::MAX]).is_err()); // width overflows
 /// # Ok::<(), loft_core::ProblemError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "UncheckedBounds")]
 pub struct Bounds {
     lower: Vec<f64>,
     upper: Vec<f64>,
+}
+
+/// The serialized form of [`Bounds`], checked by [`Bounds::new`] on the way in.
+#[derive(Deserialize)]
+struct UncheckedBounds {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+impl TryFrom<UncheckedBounds> for Bounds {
+    type Error = ProblemError;
+    fn try_from(raw: UncheckedBounds) -> Result<Self, ProblemError> {
+        Bounds::new(raw.lower, raw.upper)
+    }
 }
 
 impl Bounds {
@@ -25,7 +42,8 @@ impl Bounds {
     ///
     /// # Errors
     /// [`ProblemError::EmptyBounds`], [`ProblemError::BoundsLengthMismatch`],
-    /// [`ProblemError::NonFiniteBound`] or [`ProblemError::LowerAboveUpper`].
+    /// [`ProblemError::NonFiniteBound`], [`ProblemError::LowerAboveUpper`] or
+    /// [`ProblemError::BoundsTooWide`].
     pub fn new(lower: Vec<f64>, upper: Vec<f64>) -> Result<Self, ProblemError> {
         if lower.len() != upper.len() {
             return Err(ProblemError::BoundsLengthMismatch {
@@ -46,6 +64,13 @@ impl Bounds {
             }
             if lo > hi {
                 return Err(ProblemError::LowerAboveUpper {
+                    index,
+                    lower: lo,
+                    upper: hi,
+                });
+            }
+            if !(hi - lo).is_finite() {
+                return Err(ProblemError::BoundsTooWide {
                     index,
                     lower: lo,
                     upper: hi,
@@ -146,6 +171,28 @@ impl Bounds {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn widths_that_overflow_are_refused_and_deserialization_checks_too() {
+        for (lo, hi) in [(-f64::MAX, f64::MAX), (-1e308, 1e308), (-9e307, 9e307)] {
+            match Bounds::new(vec![0.0, lo], vec![1.0, hi]) {
+                Err(ProblemError::BoundsTooWide { index: 1, .. }) => {}
+                other => panic!("[{lo}, {hi}]: {other:?}"),
+            }
+        }
+        // The widest accepted interval is exactly representable.
+        assert!(Bounds::new(vec![-f64::MAX / 2.0], vec![f64::MAX / 2.0]).is_ok());
+        let ok: Bounds = serde_json::from_str(r#"{"lower":[0.0],"upper":[1.0]}"#).unwrap();
+        assert_eq!(ok, Bounds::new(vec![0.0], vec![1.0]).unwrap());
+        for bad in [
+            r#"{"lower":[1.0],"upper":[0.0]}"#,
+            r#"{"lower":[],"upper":[]}"#,
+            r#"{"lower":[0.0],"upper":[1.0, 2.0]}"#,
+            r#"{"lower":[-1.7e308],"upper":[1.7e308]}"#,
+        ] {
+            assert!(serde_json::from_str::<Bounds>(bad).is_err(), "{bad}");
+        }
+    }
+
     use super::*;
 
     #[test]

@@ -54,6 +54,33 @@ pub enum ProblemError {
         /// `Problem::bounds().len()`.
         bounds: usize,
     },
+    /// A bound interval whose width `upper - lower` is not a finite number
+    /// (e.g. `[-f64::MAX, f64::MAX]`): every operator that moves a point by a
+    /// fraction of the width would produce infinities.
+    #[error(
+        "variable {index}: the width of [{lower}, {upper}] overflows (more than f64::MAX); rescale the variable"
+    )]
+    BoundsTooWide {
+        /// Variable index (0-based).
+        index: usize,
+        /// Its lower bound.
+        lower: f64,
+        /// Its upper bound.
+        upper: f64,
+    },
+    /// A problem whose shape changed after the optimizer read it (its
+    /// `objectives()`, `constraints()` or `dimension()` must be constant).
+    #[error("problem `{problem}` changed its {what} from {expected} to {got} during the run; a problem's shape must be constant")]
+    ShapeChanged {
+        /// The problem's name.
+        problem: String,
+        /// `"objective count"`, `"constraint count"` or `"dimension"`.
+        what: &'static str,
+        /// The value read when the run started.
+        expected: usize,
+        /// The value seen later.
+        got: usize,
+    },
     /// A decision vector of the wrong length.
     #[error("decision vector has {got} components but the problem has dimension {expected}")]
     DimensionMismatch {
@@ -95,6 +122,18 @@ pub enum EvaluationError {
     /// The decision vector does not fit the problem.
     #[error(transparent)]
     Problem(#[from] ProblemError),
+    /// The problem's `evaluate` panicked; the panic was caught at the
+    /// evaluator so that the run ends with this error instead of unwinding
+    /// through the optimizer (and the worker thread running it).
+    #[error("evaluation {evaluation} of `{problem}` panicked: {message}")]
+    Panicked {
+        /// The problem's name.
+        problem: String,
+        /// 1-based number of the evaluation.
+        evaluation: u64,
+        /// The panic's message (its payload, if it was a string).
+        message: String,
+    },
     /// The problem's own failure, in its words.
     #[error("problem `{problem}` failed to evaluate: {message}")]
     Failed {

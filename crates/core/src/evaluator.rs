@@ -150,14 +150,28 @@ impl<'p> Evaluator<'p> {
         self.counts
     }
 
-    /// Evaluates `x` into `out` (sized for the problem), charged to the base budget.
+    /// Evaluates `x` into `out` (sized for the problem), charged to the base
+    /// budget, and returns its total violation: `out.violation()`, or
+    /// `f64::MAX` for a point that [`NonFinitePolicy::MarkInfeasible`] marked
+    /// (an unconstrained problem has no constraint slot to carry it).
     ///
     /// # Errors
     /// [`ProblemError::DimensionMismatch`] (wrapped), the problem's own error,
-    /// or [`EvaluationError::NonFinite`] under the default policy.
+    /// [`EvaluationError::Panicked`] if the problem panicked, or
+    /// [`EvaluationError::NonFinite`] under the default policy.
     #[inline]
-    pub fn evaluate(&mut self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
-        self.checked(Charge::Base).evaluate(x, out)
+    pub fn evaluate(&mut self, x: &[f64], out: &mut Evaluation) -> Result<f64, EvaluationError> {
+        self.evaluate_charged(x, out, Charge::Base)
+    }
+
+    fn evaluate_charged(
+        &mut self,
+        x: &[f64],
+        out: &mut Evaluation,
+        charge: Charge,
+    ) -> Result<f64, EvaluationError> {
+        let marked = self.checked(charge).evaluate(x, out)?;
+        Ok(if marked { f64::MAX } else { out.violation() })
     }
 
     /// As [`evaluate`](Self::evaluate), charged to the re-creation counter.
@@ -169,19 +183,18 @@ impl<'p> Evaluator<'p> {
         &mut self,
         x: &[f64],
         out: &mut Evaluation,
-    ) -> Result<(), EvaluationError> {
-        self.checked(Charge::Recreation).evaluate(x, out)
+    ) -> Result<f64, EvaluationError> {
+        self.evaluate_charged(x, out, Charge::Recreation)
     }
 
     /// Evaluates `x`, copies its objective values into `objectives` (length
     /// `problem.objectives()`) and returns its total violation. Base budget.
     ///
     /// # Errors
-    /// As [`evaluate`](Self::evaluate).
-    ///
-    /// # Panics
-    /// If `objectives.len()` is not the problem's number of objectives (a
-    /// caller's buffer of the wrong size, never user input).
+    /// As [`evaluate`](Self::evaluate), and
+    /// [`ProblemError::ShapeChanged`] (wrapped) if `objectives.len()` is not
+    /// the number of objectives the problem had when the evaluator was built
+    /// (a problem whose `objectives()` changed).
     #[inline]
     pub fn evaluate_to(
         &mut self,
@@ -194,9 +207,6 @@ impl<'p> Evaluator<'p> {
     /// As [`evaluate_to`](Self::evaluate_to), charged to the re-creation counter.
     ///
     /// # Errors
-    /// As [`evaluate`](Self::evaluate).
-    ///
-    /// # Panics
     /// As [`evaluate_to`](Self::evaluate_to).
     #[inline]
     pub fn evaluate_recreation_to(
@@ -221,9 +231,18 @@ impl<'p> Evaluator<'p> {
         // swapping the scratch out and back on every call: this runs once per
         // evaluation in the optimizers' inner loops).
         let (mut checked, scratch) = self.checked_with_scratch(charge);
-        checked.evaluate(x, scratch)?;
+        let marked = checked.evaluate(x, scratch)?;
+        if objectives.len() != scratch.objectives().len() {
+            return Err(shape_changed(
+                checked.problem.name(),
+                scratch.objectives().len(),
+                objectives.len(),
+            ));
+        }
         copy_values(objectives, scratch.objectives());
-        Ok(if checked.constraint_count == 0 {
+        Ok(if marked {
+            f64::MAX
+        } else if checked.constraint_count == 0 {
             checked.unconstrained_violation
         } else {
             scratch.violation()
@@ -277,9 +296,11 @@ struct Checked<'a, 'p> {
 
 impl Checked<'_, '_> {
     /// Dimension check (a wrong length is an error and is not counted), the
-    /// count, the problem, the non-finite policy.
+    /// count, the problem (a panic in it becomes [`EvaluationError::Panicked`]),
+    /// the non-finite policy. Returns whether the policy marked the point
+    /// infeasible.
     #[inline(always)]
-    fn evaluate(&mut self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
+    fn evaluate(&mut self, x: &[f64], out: &mut Evaluation) -> Result<bool, EvaluationError> {
         if x.len() != self.dimension {
             return Err(dimension_mismatch(self.dimension, x.len()));
         }
@@ -287,10 +308,15 @@ impl Checked<'_, '_> {
             Charge::Base => self.counts.base += 1,
             Charge::Recreation => self.counts.recreations += 1,
         }
-        self.problem.evaluate(x, out)?;
+        // Catching costs nothing on the path that does not panic. The
+        // evaluation buffer may be half written after a panic; the run ends
+        // with the error, so nothing reads it.
+        let problem = self.problem;
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| problem.evaluate(x, out)))
+            .map_err(|payload| panicked(problem.name(), self.counts.total(), payload))??;
         // The common case first: everything finite.
         if all_finite(out.objectives()) && all_finite(out.constraints()) {
-            return Ok(());
+            return Ok(false);
         }
         check_finite(self.problem.name(), self.counts.total(), self.policy, out)
     }
@@ -340,16 +366,45 @@ fn dimension_mismatch(expected: usize, got: usize) -> EvaluationError {
 
 #[cold]
 #[inline(never)]
+fn shape_changed(problem: &str, expected: usize, got: usize) -> EvaluationError {
+    EvaluationError::Problem(ProblemError::ShapeChanged {
+        problem: problem.to_string(),
+        what: "objective count",
+        expected,
+        got,
+    })
+}
+
+#[cold]
+#[inline(never)]
+fn panicked(problem: &str, evaluation: u64, payload: Box<dyn std::any::Any + Send>) -> EvaluationError {
+    let message = payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(a panic without a message)".into());
+    EvaluationError::Panicked {
+        problem: problem.to_string(),
+        evaluation,
+        message,
+    }
+}
+
+/// Applies the policy to an evaluation with a non-finite value; returns
+/// whether the point was marked infeasible (its violation is then
+/// `f64::MAX`, with or without constraints).
+#[cold]
+#[inline(never)]
 fn check_finite(
     problem: &str,
     evaluation: u64,
     policy: NonFinitePolicy,
     out: &mut Evaluation,
-) -> Result<(), EvaluationError> {
+) -> Result<bool, EvaluationError> {
     let bad_objective = out.objectives().iter().position(|v| !v.is_finite());
     let bad_constraint = out.constraints().iter().position(|v| !v.is_finite());
     if bad_objective.is_none() && bad_constraint.is_none() {
-        return Ok(());
+        return Ok(false);
     }
     match policy {
         NonFinitePolicy::Error => {
@@ -373,17 +428,13 @@ fn check_finite(
             for v in f.iter_mut().filter(|v| !v.is_finite()) {
                 *v = f64::MAX;
             }
-            if g.is_empty() {
-                // No constraint slot to carry the violation: the objectives alone
-                // make the point the worst; document-only degradation.
-                for v in f.iter_mut() {
-                    *v = f64::MAX;
-                }
-            } else {
+            if !g.is_empty() {
                 g.fill(0.0);
                 g[0] = f64::MAX;
             }
-            Ok(())
+            // Without constraints there is no slot to carry the violation in
+            // `out`; the evaluator's `evaluate_to` returns f64::MAX for it.
+            Ok(true)
         }
     }
 }
@@ -691,8 +742,9 @@ mod tests {
 
     #[test]
     fn mark_infeasible_through_every_entry_point() {
-        // Unconstrained: every objective becomes f64::MAX, the violation stays
-        // the (zero) empty sum.
+        // Unconstrained: the non-finite objective becomes f64::MAX, the finite
+        // ones are kept, and the violation is f64::MAX (as documented), so
+        // constrained dominance puts the point behind every feasible one.
         let p = FnProblem::new("p", Bounds::unit(1).unwrap(), 3, |_, f| {
             f[0] = 1.0;
             f[1] = f64::INFINITY;
@@ -704,8 +756,11 @@ mod tests {
             .with_policy(NonFinitePolicy::MarkInfeasible);
         let mut f = [0.0; 3];
         let cv = ev.evaluate_recreation_to(&[0.0], &mut f).unwrap();
-        assert_eq!(f, [f64::MAX; 3]);
-        assert_eq!(cv, 0.0);
+        assert_eq!(f, [1.0, f64::MAX, 2.0]);
+        assert_eq!(cv, f64::MAX);
+        let mut e = Evaluation::for_problem(&p);
+        assert_eq!(ev.evaluate(&[0.0], &mut e), Ok(f64::MAX));
+        assert_eq!(e.objectives(), &[1.0, f64::MAX, 2.0]);
         // Constrained, through `evaluate`: the bad constraint carries the
         // violation, the others are zeroed, finite objectives are kept.
         let q = FnProblemWithConstraints::new("q", Bounds::unit(1).unwrap(), 2, 3, |_, f, g| {
@@ -720,7 +775,7 @@ mod tests {
             .unwrap()
             .with_policy(NonFinitePolicy::MarkInfeasible);
         let mut e = Evaluation::for_problem(&q);
-        ev.evaluate(&[0.0], &mut e).unwrap();
+        assert_eq!(ev.evaluate(&[0.0], &mut e), Ok(f64::MAX));
         assert_eq!(e.objectives(), &[1.0, 2.0]);
         assert_eq!(e.constraints(), &[f64::MAX, 0.0, 0.0]);
         assert_eq!(e.violation(), f64::MAX);
@@ -731,15 +786,75 @@ mod tests {
     }
 
     #[test]
-    #[should_panic(expected = "objective slice length")]
-    fn a_wrong_objective_buffer_is_a_caller_bug() {
-        let p = FnProblem::new("p", Bounds::unit(1).unwrap(), 2, |x, f| {
+    fn a_problem_whose_shape_changes_is_a_typed_error() {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        /// Two objectives while the evaluator reads the shape (twice), three afterwards.
+        struct Shifty {
+            bounds: Bounds,
+            calls: AtomicUsize,
+        }
+        impl Problem for Shifty {
+            fn name(&self) -> &str {
+                "shifty"
+            }
+            fn dimension(&self) -> usize {
+                1
+            }
+            fn objectives(&self) -> usize {
+                if self.calls.fetch_add(1, Ordering::Relaxed) < 2 {
+                    2
+                } else {
+                    3
+                }
+            }
+            fn bounds(&self) -> &Bounds {
+                &self.bounds
+            }
+            fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
+                out.objectives_mut().fill(x[0]);
+                Ok(())
+            }
+        }
+        let p = Shifty {
+            bounds: Bounds::unit(1).unwrap(),
+            calls: AtomicUsize::new(0),
+        };
+        let mut ev = Evaluator::new(&p).unwrap();
+        // An optimizer that sizes its buffer from a second `objectives()` call.
+        let mut f = vec![0.0; p.objectives()];
+        match ev.evaluate_to(&[0.5], &mut f) {
+            Err(EvaluationError::Problem(ProblemError::ShapeChanged {
+                what: "objective count",
+                expected: 2,
+                got: 3,
+                ..
+            })) => {}
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_panicking_problem_is_a_typed_error_naming_the_evaluation() {
+        let p = FnProblem::new("fragile", Bounds::unit(1).unwrap(), 1, |x, f| {
+            assert!(x[0] < 0.5, "x = {} is out of my model's range", x[0]);
             f[0] = x[0];
-            f[1] = x[0];
         })
         .unwrap();
         let mut ev = Evaluator::new(&p).unwrap();
-        let _ = ev.evaluate_to(&[0.5], &mut [0.0; 3]);
+        let mut f = [0.0];
+        ev.evaluate_to(&[0.1], &mut f).unwrap();
+        let e = ev.evaluate_to(&[0.9], &mut f).unwrap_err();
+        assert_eq!(
+            e,
+            EvaluationError::Panicked {
+                problem: "fragile".into(),
+                evaluation: 2,
+                message: "x = 0.9 is out of my model's range".into(),
+            }
+        );
+        // The evaluator stays usable (the run decides whether to go on).
+        assert_eq!(ev.evaluate_to(&[0.2], &mut f), Ok(total_violation(&[])));
+        assert_eq!(ev.counts().base, 3);
     }
 
     proptest::proptest! {

@@ -378,6 +378,30 @@ fn non_finite_values_follow_the_policy() {
     }
 }
 
+/// Under `MarkInfeasible`, a member whose objectives are always NaN is
+/// infeasible (violation `f64::MAX`) even on an unconstrained problem, so it
+/// is never reported as a feasible point of the front.
+#[test]
+fn mark_infeasible_never_leaves_a_nan_member_feasible() {
+    let always_nan = FnProblem::new("always-nan", Bounds::unit(2).unwrap(), 2, |_, f| {
+        f[0] = f64::NAN;
+        f[1] = f64::NAN;
+    })
+    .unwrap();
+    let tolerant = Nsga2::new(
+        Nsga2Params::new()
+            .population(20)
+            .non_finite(NonFinitePolicy::MarkInfeasible),
+    )
+    .unwrap();
+    let out = run(&tolerant, &always_nan, Budget::evaluations(200), 3);
+    assert_eq!(out.population.len(), 20);
+    assert!(out.population.violations().iter().all(|&v| v == f64::MAX));
+    for &i in &out.first_front {
+        assert!(out.population.violations()[i] > 0.0, "member {i} reported feasible");
+    }
+}
+
 prop_compose! {
     /// Points on a small integer grid (many ties and duplicates), some infeasible.
     fn point_set()(n in 1usize..40, m in 1usize..4)(
