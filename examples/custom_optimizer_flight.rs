@@ -63,7 +63,7 @@ impl Optimizer for GaussianLocalSearch {
             archive.decision_matrix().to_vec(),
             archive.objective_matrix().to_vec(),
             archive.violations().to_vec(),
-        );
+        )?;
         observer.observe(&IterationView::of_population(
             1,
             evaluator.counts(),

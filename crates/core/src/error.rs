@@ -154,6 +154,9 @@ pub enum OptimizeError {
     /// An evaluation failed (e.g. a non-finite objective value).
     #[error(transparent)]
     Evaluation(#[from] EvaluationError),
+    /// An optimizer built an inconsistent population.
+    #[error(transparent)]
+    Population(#[from] crate::outcome::PopulationError),
     /// The budget cannot accommodate even the optimizer's initialisation.
     #[error(
         "budget of {given} evaluations is too small for `{optimizer}`: it needs at least {needed}"

@@ -61,7 +61,7 @@ pub use evaluator::{CountingProblem, EvaluationCounts, Evaluator, NonFinitePolic
 pub use fn_problem::{FnProblem, FnProblemWithConstraints};
 pub use observer::{IterationView, NoopObserver, Observer, RecordingObserver, Snapshot};
 pub use optimizer::Optimizer;
-pub use outcome::{Outcome, Population};
+pub use outcome::{Outcome, Population, PopulationError};
 pub use problem::{total_violation, Evaluation, Problem};
 pub use rows::copy_row;
 pub use seeding::{derive_seed, rng_from_seed, stream, LoftRng};

@@ -4,6 +4,24 @@ use serde::{Deserialize, Serialize};
 
 use crate::evaluator::EvaluationCounts;
 
+/// Parts that do not make a [`Population`].
+#[derive(thiserror::Error, Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum PopulationError {
+    /// A row-major part whose length is not `candidates × width`.
+    #[error("{part}: {len} values do not make {candidates} rows of {width}")]
+    RaggedParts {
+        /// Which part (`decisions` or `objective values`).
+        part: &'static str,
+        /// Its length.
+        len: usize,
+        /// The number of candidates (the length of the violations).
+        candidates: usize,
+        /// The row width it should have.
+        width: usize,
+    },
+}
+
 /// A population stored row-major: `len()` candidates, each with `dimension`
 /// decision variables, `objectives` objective values and one total violation
 /// (0 = feasible).
@@ -44,33 +62,58 @@ impl Population {
         }
     }
 
-    /// A population from row-major parts.
+    /// A population from row-major parts: `violations.len()` candidates,
+    /// `dimension` decision values and `objectives` objective values each.
     ///
-    /// # Panics
-    /// Never for consistent parts; inconsistent lengths are a programming error
-    /// of the optimizer and are caught by `debug_assert`.
+    /// # Errors
+    /// [`PopulationError`] if the lengths of the parts do not fit together.
+    ///
+    /// ```
+    /// use loft_core::Population;
+    /// let p = Population::from_parts(1, 2, vec![0.5, 0.7], vec![1.0, 2.0, 3.0, 4.0], vec![0.0, 0.0])?;
+    /// assert_eq!(p.objectives(1), &[3.0, 4.0]);
+    /// assert!(Population::from_parts(1, 2, vec![0.5], vec![1.0, 2.0, 3.0], vec![0.0]).is_err());
+    /// # Ok::<(), loft_core::PopulationError>(())
+    /// ```
     pub fn from_parts(
         dimension: usize,
         objectives: usize,
         decisions: Vec<f64>,
         objective_values: Vec<f64>,
         violations: Vec<f64>,
-    ) -> Self {
-        debug_assert_eq!(decisions.len(), violations.len() * dimension);
-        debug_assert_eq!(objective_values.len(), violations.len() * objectives);
-        Self {
+    ) -> Result<Self, PopulationError> {
+        let candidates = violations.len();
+        for (part, len, width) in [
+            ("decisions", decisions.len(), dimension),
+            ("objective values", objective_values.len(), objectives),
+        ] {
+            if Some(len) != candidates.checked_mul(width) {
+                return Err(PopulationError::RaggedParts {
+                    part,
+                    len,
+                    candidates,
+                    width,
+                });
+            }
+        }
+        Ok(Self {
             dimension,
             objectives,
             decisions,
             objective_values,
             violations,
-        }
+        })
     }
 
     /// Appends a candidate.
+    ///
+    /// # Panics
+    /// If `x` or `f` does not have the population's dimension or number of
+    /// objectives (a caller's bug: rows of the wrong length would misalign
+    /// every later candidate).
     pub fn push(&mut self, x: &[f64], f: &[f64], violation: f64) {
-        debug_assert_eq!(x.len(), self.dimension);
-        debug_assert_eq!(f.len(), self.objectives);
+        assert_eq!(x.len(), self.dimension, "decision vector length");
+        assert_eq!(f.len(), self.objectives, "objective vector length");
         self.decisions.extend_from_slice(x);
         self.objective_values.extend_from_slice(f);
         self.violations.push(violation);

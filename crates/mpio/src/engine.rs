@@ -444,7 +444,7 @@ pub fn run_schedule_in<H: Hierarchy + ?Sized>(
             positions[..n * d].to_vec(),
             objectives[..n * m].to_vec(),
             violations[..n].to_vec(),
-        ),
+        )?,
         first_front: ranking.first_front().to_vec(),
         evaluations: evaluator.counts(),
         iterations: iteration,

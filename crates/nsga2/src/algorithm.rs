@@ -404,7 +404,8 @@ impl<'a> Run<'a> {
                 g.decisions[..n * d].to_vec(),
                 g.objective_values[..n * m].to_vec(),
                 g.violations[..n].to_vec(),
-            ),
+            )
+            .expect("the generation buffers are sized for the population"),
             first_front: (0..first_front_len).collect(),
             evaluations: self.evaluator.counts(),
             iterations: generations,
