@@ -90,6 +90,8 @@ pub enum ProblemError {
         got: usize,
     },
     /// An optimizer needs more (or fewer) objectives than the problem has.
+    /// (Also: an optimizer that cannot handle constraints, or a problem size
+    /// it does not support.)
     #[error("optimizer `{optimizer}` cannot solve problem `{problem}`: {reason}")]
     Unsupported {
         /// The optimizer's name.
@@ -122,6 +124,16 @@ pub enum EvaluationError {
     /// The decision vector does not fit the problem.
     #[error(transparent)]
     Problem(#[from] ProblemError),
+    /// The budget's base evaluations are used up: the evaluator refuses
+    /// the evaluation (it is not performed and not counted). A solver ends
+    /// its iteration when it sees this; the [`Executor`](crate::Executor)
+    /// then ends the run with
+    /// [`Termination::EvaluationBudget`](crate::Termination::EvaluationBudget).
+    #[error("the budget of {limit} base evaluations is used up")]
+    BudgetExhausted {
+        /// The budget's base evaluations.
+        limit: u64,
+    },
     /// The problem's `evaluate` panicked; the panic was caught at the
     /// evaluator so that the run ends with this error instead of unwinding
     /// through the optimizer (and the worker thread running it).
@@ -168,6 +180,31 @@ pub enum OptimizeError {
         needed: u64,
         /// The budget given.
         given: u64,
+    },
+    /// The optimizer's own fixed schedule ends before the budget is reached,
+    /// so the run could not perform what the budget asks for.
+    #[error(
+        "`{optimizer}` runs a fixed schedule of {schedule_evaluations} base evaluations in {schedule_iterations} iterations, \
+         which ends before the budget ({requested}); {hint}"
+    )]
+    ScheduleTooShort {
+        /// The optimizer's name.
+        optimizer: String,
+        /// Base evaluations of its schedule.
+        schedule_evaluations: u64,
+        /// Iterations of its schedule (after the initial population).
+        schedule_iterations: u64,
+        /// The budget, in words (e.g. `20000 evaluations`).
+        requested: String,
+        /// How to size the schedule for the budget (e.g. `MpioParams::for_budget`).
+        hint: String,
+    },
+    /// The final population of a run cannot make an outcome (an optimizer's
+    /// bug: a non-finite objective value or a bad violation).
+    #[error("the run's final population is invalid: {reason}")]
+    InvalidOutcome {
+        /// What is wrong.
+        reason: String,
     },
     /// The budget sets no limit but the optimizer needs one to stop.
     #[error("optimizer `{optimizer}` needs a budget with an evaluation or iteration limit")]

@@ -62,7 +62,7 @@ where
     fn dimension(&self) -> usize {
         self.bounds.len()
     }
-    fn objectives(&self) -> usize {
+    fn objective_count(&self) -> usize {
         self.objectives
     }
     fn bounds(&self) -> &Bounds {
@@ -137,10 +137,10 @@ where
     fn dimension(&self) -> usize {
         self.bounds.len()
     }
-    fn objectives(&self) -> usize {
+    fn objective_count(&self) -> usize {
         self.objectives
     }
-    fn constraints(&self) -> usize {
+    fn constraint_count(&self) -> usize {
         self.constraints
     }
     fn bounds(&self) -> &Bounds {

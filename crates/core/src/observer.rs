@@ -1,88 +1,74 @@
-//! Observing a run iteration by iteration.
+//! Observing a run iteration by iteration, and stopping it.
 
 use crate::evaluator::EvaluationCounts;
-use crate::outcome::Population;
+use crate::outcome::{Population, PopulationRef};
 
-/// A read-only view of an optimizer's population after one iteration.
+/// What an [`Observer`] sees: the population after an iteration (or the
+/// initial population, iteration 0) and the evaluations used so far.
 #[derive(Debug, Clone, Copy)]
 pub struct IterationView<'a> {
-    /// Iterations completed so far (1 after the first).
+    /// Iterations completed: 0 for the initial population, then 1, 2, ...
     pub iteration: u64,
     /// Evaluations used so far.
     pub evaluations: EvaluationCounts,
-    /// Number of decision variables.
-    pub dimension: usize,
-    /// Number of objectives.
-    pub objectives: usize,
-    /// Decision vectors, row-major.
-    pub decisions: &'a [f64],
-    /// Objective vectors, row-major.
-    pub objective_values: &'a [f64],
-    /// Total violation per candidate.
-    pub violations: &'a [f64],
+    /// The population.
+    pub population: PopulationRef<'a>,
 }
 
-impl<'a> IterationView<'a> {
-    /// The view of a whole [`Population`] after iteration `iteration`, with
-    /// the evaluations used so far (what an optimizer that keeps its
-    /// candidates in a `Population` reports to its observer).
-    ///
-    /// ```
-    /// use loft_core::{EvaluationCounts, IterationView, Population};
-    /// let mut population = Population::with_capacity(2, 1, 2);
-    /// population.push(&[0.1, 0.2], &[3.0], 0.0);
-    /// let counts = EvaluationCounts { base: 1, recreations: 0 };
-    /// let view = IterationView::of_population(1, counts, &population);
-    /// assert_eq!((view.len(), view.dimension, view.objectives), (1, 2, 1));
-    /// assert_eq!(view.objectives_of(0), &[3.0]);
-    /// ```
-    pub fn of_population(
-        iteration: u64,
-        evaluations: EvaluationCounts,
-        population: &'a Population,
-    ) -> Self {
-        Self {
-            iteration,
-            evaluations,
-            dimension: population.dimension(),
-            objectives: population.objective_count(),
-            decisions: population.decision_matrix(),
-            objective_values: population.objective_matrix(),
-            violations: population.violations(),
-        }
-    }
-
-    /// Number of candidates in view.
-    pub fn len(&self) -> usize {
-        self.violations.len()
-    }
-
-    /// Whether the view is empty.
-    pub fn is_empty(&self) -> bool {
-        self.violations.is_empty()
-    }
-
-    /// Objective vector of candidate `i`.
-    pub fn objectives_of(&self, i: usize) -> &[f64] {
-        &self.objective_values[i * self.objectives..(i + 1) * self.objectives]
-    }
+/// What an [`Observer`] tells the run after seeing an iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Control {
+    /// Go on (the default).
+    #[default]
+    Continue,
+    /// End the run now; its outcome is the population just observed, with
+    /// [`Termination::Observer`](crate::Termination::Observer).
+    Stop,
 }
 
-/// Called by an optimizer after every iteration. The default does nothing, so
-/// an observer overrides only what it needs; the harness uses one to record
-/// indicator-versus-evaluations curves.
+/// Called by the [`Executor`](crate::Executor) with the initial population
+/// (iteration 0) and after every iteration. It may stop the run by returning
+/// [`Control::Stop`]. The default does nothing and goes on, so an observer
+/// overrides only what it needs; the harness uses one to record
+/// indicator-versus-evaluations curves, and [`crate::stopping`] has
+/// observers that stop a run on a target or on stagnation.
+///
+/// A pair of observers is an observer (both see every iteration; the run
+/// stops if either says so).
 ///
 /// ```
-/// use loft_core::{IterationView, Observer};
+/// use loft_core::{Control, IterationView, Observer};
 /// struct Count(u64);
 /// impl Observer for Count {
-///     fn observe(&mut self, _view: &IterationView<'_>) { self.0 += 1; }
+///     fn observe(&mut self, _view: &IterationView<'_>) -> Control {
+///         self.0 += 1;
+///         Control::Continue
+///     }
 /// }
 /// ```
 pub trait Observer {
     /// Receives the population after an iteration.
-    fn observe(&mut self, view: &IterationView<'_>) {
+    fn observe(&mut self, view: &IterationView<'_>) -> Control {
         let _ = view;
+        Control::Continue
+    }
+}
+
+impl<O: Observer + ?Sized> Observer for &mut O {
+    fn observe(&mut self, view: &IterationView<'_>) -> Control {
+        (**self).observe(view)
+    }
+}
+
+impl<A: Observer, B: Observer> Observer for (A, B) {
+    fn observe(&mut self, view: &IterationView<'_>) -> Control {
+        let a = self.0.observe(view);
+        let b = self.1.observe(view);
+        if a == Control::Stop || b == Control::Stop {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
     }
 }
 
@@ -92,40 +78,32 @@ pub struct NoopObserver;
 
 impl Observer for NoopObserver {}
 
-/// An observer that keeps, after every iteration, the evaluation count and
-/// a copy of the objective matrix and violations (for curves and tests).
+/// An observer that keeps a copy of every population it sees (for curves
+/// and tests).
 #[derive(Debug, Clone, Default)]
 pub struct RecordingObserver {
-    /// One entry per iteration: (iteration, evaluations, objectives row-major, violations).
-    pub snapshots: Vec<Snapshot>,
+    /// One entry per observed iteration, the initial population first.
+    pub records: Vec<IterationRecord>,
 }
 
-/// One recorded iteration of [`RecordingObserver`].
+/// One iteration as [`RecordingObserver`] keeps it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Snapshot {
-    /// Iterations completed.
+pub struct IterationRecord {
+    /// Iterations completed (0 = the initial population).
     pub iteration: u64,
     /// Evaluations used.
     pub evaluations: EvaluationCounts,
-    /// Number of objectives.
-    pub objectives: usize,
-    /// Objective vectors, row-major.
-    pub objective_values: Vec<f64>,
-    /// Decision vectors, row-major.
-    pub decisions: Vec<f64>,
-    /// Total violation per candidate.
-    pub violations: Vec<f64>,
+    /// The population.
+    pub population: Population,
 }
 
 impl Observer for RecordingObserver {
-    fn observe(&mut self, view: &IterationView<'_>) {
-        self.snapshots.push(Snapshot {
+    fn observe(&mut self, view: &IterationView<'_>) -> Control {
+        self.records.push(IterationRecord {
             iteration: view.iteration,
             evaluations: view.evaluations,
-            objectives: view.objectives,
-            objective_values: view.objective_values.to_vec(),
-            decisions: view.decisions.to_vec(),
-            violations: view.violations.to_vec(),
+            population: view.population.to_population(),
         });
+        Control::Continue
     }
 }

@@ -25,7 +25,7 @@ use crate::error::EvaluationError;
 /// impl Problem for Bnh {
 ///     fn name(&self) -> &str { "bnh-unconstrained" }
 ///     fn dimension(&self) -> usize { 2 }
-///     fn objectives(&self) -> usize { 2 }
+///     fn objective_count(&self) -> usize { 2 }
 ///     fn bounds(&self) -> &Bounds { &self.bounds }
 ///     fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
 ///         let f = out.objectives_mut();
@@ -47,11 +47,11 @@ pub trait Problem: Sync {
     /// Number of decision variables.
     fn dimension(&self) -> usize;
     /// Number of objectives (at least 1).
-    fn objectives(&self) -> usize;
+    fn objective_count(&self) -> usize;
     /// Per-variable bounds; `bounds().len() == dimension()`.
     fn bounds(&self) -> &Bounds;
     /// Number of inequality constraints `g_k(x) <= 0` (default 0).
-    fn constraints(&self) -> usize {
+    fn constraint_count(&self) -> usize {
         0
     }
     /// Writes the objective values (and the constraint values `g_k(x)`) of `x`
@@ -70,14 +70,14 @@ impl<P: Problem + ?Sized> Problem for &P {
     fn dimension(&self) -> usize {
         (**self).dimension()
     }
-    fn objectives(&self) -> usize {
-        (**self).objectives()
+    fn objective_count(&self) -> usize {
+        (**self).objective_count()
     }
     fn bounds(&self) -> &Bounds {
         (**self).bounds()
     }
-    fn constraints(&self) -> usize {
-        (**self).constraints()
+    fn constraint_count(&self) -> usize {
+        (**self).constraint_count()
     }
     fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
         (**self).evaluate(x, out)
@@ -111,7 +111,7 @@ impl Evaluation {
 
     /// A zeroed buffer sized for `problem`.
     pub fn for_problem<P: Problem + ?Sized>(problem: &P) -> Self {
-        Self::new(problem.objectives(), problem.constraints())
+        Self::new(problem.objective_count(), problem.constraint_count())
     }
 
     /// The objective values.

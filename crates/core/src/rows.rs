@@ -1,54 +1,81 @@
-//! Copying short rows (a decision vector, an objective vector) without a
-//! `memcpy` call, for the optimizers' inner loops.
+//! Rows of row-major matrices: every population in loft is stored as one
+//! `Vec<f64>` per quantity, `width` values per candidate.
 
-/// `destination.copy_from_slice(source)`, with rows of up to eight values
-/// copied as fixed-size moves: a slice copy of run-time length calls
-/// `memcpy`, whose overhead (and its mispredicted size dispatch) exceeds the
-/// copy itself at these lengths, and a paper-size optimizer call copies
-/// thousands of 5-variable rows. Longer rows use `copy_from_slice`.
+/// Row `i` of a row-major matrix of rows of `width` values.
+///
+/// # Panics
+/// If the matrix has fewer than `i + 1` rows.
+#[inline]
+pub fn row(matrix: &[f64], i: usize, width: usize) -> &[f64] {
+    &matrix[i * width..(i + 1) * width]
+}
+
+/// Row `i` of a row-major matrix, writable.
+///
+/// # Panics
+/// If the matrix has fewer than `i + 1` rows.
+#[inline]
+pub fn row_mut(matrix: &mut [f64], i: usize, width: usize) -> &mut [f64] {
+    &mut matrix[i * width..(i + 1) * width]
+}
+
+/// Deletes the rows `doomed` (ascending, distinct, all `< rows`) of a
+/// row-major `matrix` of `rows` rows of `width`: the other rows move up, in
+/// order, and the matrix is truncated to them.
 ///
 /// ```
-/// let mut child = [0.0; 5];
-/// loft_core::copy_row(&mut child, &[0.1, 0.2, 0.3, 0.4, 0.5]);
-/// assert_eq!(child, [0.1, 0.2, 0.3, 0.4, 0.5]);
+/// let mut m = vec![0, 0, 1, 1, 2, 2, 3, 3];
+/// loft_core::delete_rows(&mut m, 2, &[1, 2]);
+/// assert_eq!(m, vec![0, 0, 3, 3]);
 /// ```
 ///
 /// # Panics
-/// If the lengths differ, as `copy_from_slice` does.
-#[inline]
-pub fn copy_row(destination: &mut [f64], source: &[f64]) {
-    macro_rules! fixed_lengths {
-        ($($n:literal)*) => {
-            match source.len() {
-                $( $n if destination.len() == $n => {
-                    let to: &mut [f64; $n] = destination.try_into().expect("length checked");
-                    let from: &[f64; $n] = source.try_into().expect("length checked");
-                    *to = *from;
-                } )*
-                _ => destination.copy_from_slice(source),
-            }
-        };
+/// If `doomed` is not ascending or names a row that does not exist.
+pub fn delete_rows<T: Copy>(matrix: &mut Vec<T>, width: usize, doomed: &[usize]) {
+    let rows = if width == 0 { 0 } else { matrix.len() / width };
+    assert!(
+        doomed.windows(2).all(|w| w[0] < w[1]) && doomed.last().is_none_or(|&r| r < rows),
+        "doomed rows must be ascending and below {rows}"
+    );
+    for (k, &doomed_row) in doomed.iter().enumerate() {
+        let end = doomed.get(k + 1).map_or(rows, |&next| next);
+        // The rows between the k-th and the next doomed row move up by k + 1.
+        matrix.copy_within((doomed_row + 1) * width..end * width, (doomed_row - k) * width);
     }
-    fixed_lengths!(1 2 3 4 5 6 7 8);
+    matrix.truncate((rows - doomed.len()) * width);
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
 
-    #[test]
-    fn copies_every_length() {
-        for n in 0..=12 {
-            let source: Vec<f64> = (0..n).map(|i| i as f64 + 0.5).collect();
-            let mut destination = vec![-1.0; n];
-            copy_row(&mut destination, &source);
-            assert_eq!(destination, source);
+    proptest! {
+        /// Deletion equals the plain filter of the rows, for any set of
+        /// doomed rows (none, all, the first, the last, neighbours).
+        #[test]
+        fn deleting_rows_equals_the_row_filter(
+            rows in 0usize..12,
+            width in 1usize..4,
+            doomed_mask in proptest::collection::vec(any::<bool>(), 12),
+        ) {
+            let doomed: Vec<usize> = (0..rows).filter(|&r| doomed_mask[r]).collect();
+            let source: Vec<u32> = (0..(rows * width) as u32).collect();
+            let expected: Vec<u32> = source
+                .chunks_exact(width)
+                .enumerate()
+                .filter(|(r, _)| !doomed.contains(r))
+                .flat_map(|(_, row)| row.iter().copied())
+                .collect();
+            let mut matrix = source.clone();
+            delete_rows(&mut matrix, width, &doomed);
+            prop_assert_eq!(matrix, expected);
         }
     }
 
     #[test]
-    #[should_panic]
-    fn different_lengths_panic_like_copy_from_slice() {
-        copy_row(&mut [0.0; 3], &[1.0; 4]);
+    #[should_panic(expected = "ascending")]
+    fn unsorted_doomed_rows_are_refused() {
+        delete_rows(&mut vec![0.0; 6], 2, &[2, 1]);
     }
 }
