@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::errors::FlockError;
 use crate::flocking::neighbour_set;
+use crate::limits::{MAX_ANGLE, MAX_SPEED, MAX_STATE_COORDINATE};
 use crate::model::UavState;
 use crate::perception::{perceive, Obstacle, Perception};
 use crate::prediction::{Horizontal, Predictor};
@@ -135,7 +136,8 @@ impl DecisionProblem {
     ///
     /// # Errors
     /// [`FlockError::Scenario`] for invalid parameters, [`FlockError::UavOutOfRange`],
-    /// or [`FlockError::NonFiniteState`].
+    /// [`FlockError::NonFiniteState`] or [`FlockError::StateOutOfRange`] (a state
+    /// beyond [`crate::limits`]).
     pub fn new(
         scenario: &Scenario,
         states: &[UavState],
@@ -160,11 +162,8 @@ impl DecisionProblem {
                 uavs: states.len(),
             });
         }
-        if let Some((j, s)) = states.iter().enumerate().find(|(_, s)| !s.is_finite()) {
-            return Err(FlockError::NonFiniteState {
-                uav: j,
-                state: format!("{s:?}"),
-            });
+        for (j, s) in states.iter().enumerate() {
+            check_state(j, s)?;
         }
         let own = states[uav];
         let flocking = &scenario.flocking;
@@ -384,8 +383,38 @@ impl DecisionProblem {
     }
 }
 
+/// A swarm state the model can integrate: finite, with positions within
+/// ±`MAX_STATE_COORDINATE`, speed and altitude rate within ±`MAX_SPEED` and the yaw
+/// within ±`MAX_ANGLE` ([`crate::limits`]; no flight of a valid scenario leaves them).
+fn check_state(uav: usize, s: &UavState) -> Result<(), FlockError> {
+    if !s.is_finite() {
+        return Err(FlockError::NonFiniteState {
+            uav,
+            state: format!("{s:?}"),
+        });
+    }
+    let components = [
+        ("x", s.x, MAX_STATE_COORDINATE),
+        ("y", s.y, MAX_STATE_COORDINATE),
+        ("h", s.h, MAX_STATE_COORDINATE),
+        ("v", s.v, MAX_SPEED),
+        ("psi", s.psi, MAX_ANGLE),
+        ("lambda", s.lambda, MAX_SPEED),
+    ];
+    match components.iter().find(|(_, value, limit)| value.abs() > *limit) {
+        Some(&(component, value, limit)) => Err(FlockError::StateOutOfRange {
+            uav,
+            component,
+            value,
+            limit,
+        }),
+        None => Ok(()),
+    }
+}
+
 /// `‖(dx, dy)‖` without `hypot`'s overflow care (5% of an evaluation; the
-/// flight's distances are nowhere near overflow).
+/// flight's distances are nowhere near overflow: [`check_state`] and the scenario's
+/// ranges keep every coordinate below 1e15 m).
 #[inline(always)]
 fn distance(dx: f64, dy: f64) -> f64 {
     (dx * dx + dy * dy).sqrt()

@@ -1,5 +1,7 @@
 //! Typed errors of loft-flock.
 
+use std::fmt;
+use std::io;
 use std::path::PathBuf;
 
 use loft_core::OptimizeError;
@@ -28,7 +30,7 @@ pub enum ScenarioError {
         message: String,
     },
     /// A NaN or infinite value.
-    #[error("{field} = {value} is not a finite number")]
+    #[error("{field} = {} is not a finite number", num(.value))]
     NotFinite {
         /// The field.
         field: String,
@@ -36,7 +38,7 @@ pub enum ScenarioError {
         value: f64,
     },
     /// A value that must be strictly positive.
-    #[error("{field} = {value} must be positive")]
+    #[error("{field} = {} must be positive", num(.value))]
     NotPositive {
         /// The field.
         field: String,
@@ -44,7 +46,7 @@ pub enum ScenarioError {
         value: f64,
     },
     /// A value that must not be negative.
-    #[error("{field} = {value} must not be negative")]
+    #[error("{field} = {} must not be negative", num(.value))]
     Negative {
         /// The field.
         field: String,
@@ -52,7 +54,7 @@ pub enum ScenarioError {
         value: f64,
     },
     /// A value outside its allowed interval.
-    #[error("{field} = {value} is outside the allowed range [{min}, {max}]")]
+    #[error("{field} = {} is outside the allowed range [{}, {}]", num(.value), num(.min), num(.max))]
     OutOfRange {
         /// The field.
         field: String,
@@ -64,7 +66,7 @@ pub enum ScenarioError {
         max: f64,
     },
     /// A lower bound above its upper bound.
-    #[error("{lower_field} = {lower} is greater than {upper_field} = {upper}")]
+    #[error("{lower_field} = {} is greater than {upper_field} = {}", num(.lower), num(.upper))]
     InvertedRange {
         /// The lower bound's field.
         lower_field: String,
@@ -76,7 +78,7 @@ pub enum ScenarioError {
         upper: f64,
     },
     /// The integration sub-step does not divide the sampling period.
-    #[error("simulation.sub_step = {sub_step} does not divide simulation.ts = {ts} into a whole number of sub-steps")]
+    #[error("simulation.sub_step = {} does not divide simulation.ts = {} into a whole number of sub-steps", num(.sub_step), num(.ts))]
     SubStepDoesNotDivide {
         /// `simulation.ts`.
         ts: f64,
@@ -84,7 +86,7 @@ pub enum ScenarioError {
         sub_step: f64,
     },
     /// A count beyond what the simulator accepts.
-    #[error("{field} = {value} is too large (at most {max})")]
+    #[error("{field} = {} is too large (at most {})", num(.value), num(.max))]
     TooLarge {
         /// The field (or derived quantity).
         field: String,
@@ -97,7 +99,7 @@ pub enum ScenarioError {
     #[error("uavs is empty: a scenario needs at least one UAV")]
     NoUavs,
     /// Two UAVs start at the same horizontal position.
-    #[error("uavs[{first}] and uavs[{second}] start at the same horizontal position ({x}, {y})")]
+    #[error("uavs[{first}] and uavs[{second}] start at the same horizontal position ({}, {})", num(.x), num(.y))]
     CoincidentUavs {
         /// The first UAV (0-based).
         first: usize,
@@ -109,7 +111,7 @@ pub enum ScenarioError {
         y: f64,
     },
     /// A UAV starts inside (or on) an obstacle's envelope `‖P - c‖ <= R_o + R2_lim`.
-    #[error("uavs[{uav}] starts {distance} m from the centre of obstacles[{obstacle}], inside its envelope of radius {envelope} m")]
+    #[error("uavs[{uav}] starts {} m from the centre of obstacles[{obstacle}], inside its envelope of radius {} m (R_o + avoidance.r2_lim)", num(.distance), num(.envelope))]
     UavInsideEnvelope {
         /// The UAV (0-based).
         uav: usize,
@@ -119,6 +121,33 @@ pub enum ScenarioError {
         distance: f64,
         /// The envelope radius `R_o + R2_lim`.
         envelope: f64,
+    },
+    /// Two UAVs start closer (horizontally) than `flocking.r1_lim`, the distance at
+    /// which a pair counts as a collision (`Cost4 = 1`, flocking.md §4.4 and §6): the
+    /// flight would start in a collision.
+    #[error("uavs[{first}] and uavs[{second}] start {} m apart horizontally, within flocking.r1_lim = {} m: the flight would start in a collision", num(.distance), num(.r1_lim))]
+    UavsTooClose {
+        /// The first UAV (0-based).
+        first: usize,
+        /// The second UAV (0-based).
+        second: usize,
+        /// Their horizontal distance (m), `0 < distance <= r1_lim`.
+        distance: f64,
+        /// `flocking.r1_lim` (m).
+        r1_lim: f64,
+    },
+    /// A value that must be 0 or lie within an interval (a margin that may be switched
+    /// off but, when on, divides the graded violation).
+    #[error("{field} = {} must be 0 or within [{}, {}]", num(.value), num(.min), num(.max))]
+    NotZeroOrWithin {
+        /// The field.
+        field: String,
+        /// Its value.
+        value: f64,
+        /// Smallest allowed non-zero value.
+        min: f64,
+        /// Largest allowed value.
+        max: f64,
     },
     /// The expected velocity has no horizontal component.
     #[error(
@@ -158,7 +187,8 @@ pub enum FlockError {
         #[source]
         source: OptimizeError,
     },
-    /// The optimizer returned an outcome the decision rule (Eq. 24) cannot use.
+    /// The optimizer returned an outcome that cannot be flown: one Eq. 24 cannot
+    /// choose from, or whose chosen weights are not a point of the decision space.
     #[error("optimizer `{optimizer}` returned an unusable outcome at step {step} for UAV {uav}: {reason}")]
     UnusableOutcome {
         /// The optimizer's name.
@@ -168,7 +198,22 @@ pub enum FlockError {
         /// UAV (0-based).
         uav: usize,
         /// What is wrong with it.
-        reason: String,
+        #[source]
+        reason: OutcomeDefect,
+    },
+    /// The in-memory step log of [`fly`](crate::fly) would exceed
+    /// [`MAX_STORED_LOG_BYTES`](crate::limits::MAX_STORED_LOG_BYTES); stream it with
+    /// [`fly_with_sink`](crate::fly_with_sink) instead.
+    #[error("the step log of {steps} steps x {uavs} UAVs would take at least {} MB in memory (at most {} MB are stored): stream it to a sink with fly_with_sink instead", .estimated_bytes / 1_000_000, .max_bytes / 1_000_000)]
+    LogTooLarge {
+        /// Control steps.
+        steps: usize,
+        /// UAVs.
+        uavs: usize,
+        /// Lower estimate of the log's size (bytes).
+        estimated_bytes: u64,
+        /// The limit (bytes).
+        max_bytes: u64,
     },
     /// A UAV index beyond the swarm.
     #[error("UAV {uav} does not exist: the swarm has {uavs} UAVs")]
@@ -202,4 +247,154 @@ pub enum FlockError {
         /// The offending state, formatted.
         state: String,
     },
+    /// A swarm state component beyond what any flight of a valid scenario reaches
+    /// ([`crate::limits`]), where the model's arithmetic would overflow.
+    #[error("state of UAV {uav}: {component} = {} is outside [-{}, {}]", num(.value), num(.limit), num(.limit))]
+    StateOutOfRange {
+        /// The UAV (0-based).
+        uav: usize,
+        /// The component (`x`, `y`, `h`, `v`, `psi` or `lambda`).
+        component: &'static str,
+        /// Its value.
+        value: f64,
+        /// The bound on its magnitude.
+        limit: f64,
+    },
+}
+
+/// What is wrong with an optimizer's [`Outcome`](loft_core::Outcome) (checked before
+/// anything of it is flown).
+#[derive(Error, Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum OutcomeDefect {
+    /// The final population is empty.
+    #[error("the final population is empty")]
+    EmptyPopulation,
+    /// The population's decision vectors do not have the problem's dimension.
+    #[error("population dimension {got} differs from the problem's {expected}")]
+    Dimension {
+        /// The problem's dimension.
+        expected: usize,
+        /// The population's.
+        got: usize,
+    },
+    /// The population does not have the problem's two objectives (Cost1, Cost2).
+    #[error("the population has {got} objectives; the problem (and Eq. 24) has {expected}")]
+    Objectives {
+        /// The problem's objectives (2).
+        expected: usize,
+        /// The population's.
+        got: usize,
+    },
+    /// The population's row-major parts disagree in length (e.g. built with
+    /// `Population::from_parts` from ragged vectors).
+    #[error("inconsistent population: {candidates} violations, but {decisions} decision values for dimension {dimension} and {objective_values} objective values for {objectives} objectives")]
+    Inconsistent {
+        /// Candidates (the number of violations).
+        candidates: usize,
+        /// Length of the decision matrix.
+        decisions: usize,
+        /// The population's dimension.
+        dimension: usize,
+        /// Length of the objective matrix.
+        objective_values: usize,
+        /// The population's objective count.
+        objectives: usize,
+    },
+    /// A first-front index beyond the population.
+    #[error("first-front index {index} is outside the population of {len}")]
+    FrontIndex {
+        /// The index.
+        index: usize,
+        /// The population's size.
+        len: usize,
+    },
+    /// A component of the chosen weight vector is NaN or infinite.
+    #[error("the chosen candidate {candidate} has a non-finite weight: component {component} = {value}")]
+    NonFiniteWeight {
+        /// The chosen candidate (index into the population).
+        candidate: usize,
+        /// The component (0-based, in the decision layout).
+        component: usize,
+        /// Its value.
+        value: f64,
+    },
+    /// A component of the chosen weight vector is outside the decision bounds.
+    #[error("the chosen candidate {candidate} has weight component {component} = {} outside the decision bounds [{}, {}]", num(.value), num(.lower), num(.upper))]
+    WeightOutOfBounds {
+        /// The chosen candidate (index into the population).
+        candidate: usize,
+        /// The component (0-based, in the decision layout).
+        component: usize,
+        /// Its value.
+        value: f64,
+        /// The lower bound.
+        lower: f64,
+        /// The upper bound.
+        upper: f64,
+    },
+}
+
+/// A streamed flight ([`fly_with_sink`](crate::fly_with_sink)) that could not be
+/// completed: the flight failed, or the sink did.
+#[derive(Error, Debug)]
+#[non_exhaustive]
+pub enum StreamError {
+    /// The flight failed.
+    #[error(transparent)]
+    Flight(#[from] FlockError),
+    /// The sink failed to take a step's records (`step < steps`) or the final states
+    /// (`step = steps`).
+    #[error("the step sink failed at step {step} of {steps}: {source}")]
+    Sink {
+        /// The step whose records were refused (`steps` for the final states).
+        step: usize,
+        /// Control steps of the flight.
+        steps: usize,
+        /// The sink's error.
+        #[source]
+        source: io::Error,
+    },
+}
+
+/// A number in an error message: Rust's shortest round-trip form, in scientific
+/// notation when that would print more than a few digits of zeros (`2e200`, not
+/// 201 digits).
+pub(crate) fn num(value: &f64) -> Number {
+    Number(*value)
+}
+
+/// See [`num`].
+pub(crate) struct Number(f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v.is_finite() && v != 0.0 && !(1e-5..1e16).contains(&v.abs()) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_stay_short() {
+        let shown = |v: f64| num(&v).to_string();
+        assert_eq!(shown(2e200), "2e200");
+        assert_eq!(shown(-3e-300), "-3e-300");
+        assert_eq!(shown(10_000_000.0), "10000000");
+        assert_eq!(shown(-0.5), "-0.5");
+        assert_eq!(shown(0.0), "0");
+        assert_eq!(shown(f64::NAN), "NaN");
+        assert_eq!(shown(f64::NEG_INFINITY), "-inf");
+        // Every shown number parses back to itself.
+        for v in [2e200, 1e-6, 123.456, 1e16, 9.999e15, f64::MAX, f64::MIN_POSITIVE] {
+            assert_eq!(shown(v).parse::<f64>().unwrap(), v);
+        }
+    }
 }

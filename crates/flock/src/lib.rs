@@ -16,8 +16,11 @@
 //!   [`DecisionProblem`], and the decision rule of Eq. 24: [`select_decision`];
 //! * the distributed simulator (§4.6): [`fly`], which flies with **any**
 //!   [`loft_core::Optimizer`] (this crate depends on no optimizer crate), the
-//!   [`Flight`] log and its [`FlightMetrics`];
-//! * [`Scenario`]s: the paper's embedded as the default, TOML files otherwise;
+//!   [`Flight`] log and its [`FlightMetrics`]; [`fly_with_sink`] streams the log to a
+//!   [`StepSink`] (e.g. the CSV [`CsvStepLog`]) with the metrics accumulated as it
+//!   flies ([`MetricsAccumulator`]), for flights too large to keep;
+//! * [`Scenario`]s: the paper's embedded as the default, TOML files otherwise, every
+//!   value checked against its physical range ([`limits`]);
 //! * two optimizers for baselines and tests: [`ConstantWeights`] (the paper's initial
 //!   weights `w = 1`, no optimization) and [`RandomSearch`];
 //! * [`SwarmSnapshot`]s for the decision-snapshot experiment.
@@ -57,6 +60,7 @@ mod decision;
 mod errors;
 mod flight;
 mod flocking;
+pub mod limits;
 mod metrics;
 mod model;
 mod perception;
@@ -70,10 +74,10 @@ pub use angles::wrap_angle;
 pub use baselines::{ConstantWeights, RandomSearch};
 pub use control::{autopilot_commands, control_input, dead_zone, ControlParams};
 pub use decision::{DecisionCosts, DecisionProblem, ObjectiveParams, Prediction};
-pub use errors::{FlockError, ScenarioError};
-pub use flight::{CostSums, Flight, StepRecord};
+pub use errors::{FlockError, OutcomeDefect, ScenarioError, StreamError};
+pub use flight::{CostSums, CsvStepLog, Flight, FlightSummary, StepRecord, StepSink};
 pub use flocking::{flocking_velocity, neighbour_set, FlockingParams};
-pub use metrics::{FlightMetrics, MetricsSettings, UavMetrics};
+pub use metrics::{FlightMetrics, MetricsAccumulator, MetricsSettings, UavMetrics};
 pub use model::{advance_with_commands, state_rates, Commands, Integrator, ModelParams, UavState};
 pub use perception::{
     avoidance_velocity, distance_to_sector, perceive, AimRule, AvoidanceParams, GapMetric,
@@ -84,5 +88,5 @@ pub use scenario::{
     WeightLayout, MAX_STEPS, MAX_SUB_STEPS, PAPER_SCENARIO_TOML,
 };
 pub use selection::{select_decision, Selection};
-pub use simulator::{fly, fly_with_progress, FlightProgress};
+pub use simulator::{fly, fly_with_progress, fly_with_sink, FlightProgress};
 pub use snapshot::SwarmSnapshot;

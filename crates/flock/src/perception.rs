@@ -62,14 +62,35 @@ impl Obstacle {
         Vector2::new(self.x, self.y)
     }
 
-    /// Surface distance `d_o = ‖p - c‖ - R_o` \[A20\] (negative inside the obstacle).
+    /// Surface distance `d_o = ‖p - c‖ - R_o` \[A20\] (negative inside the obstacle),
+    /// without overflow or underflow for any finite point (`‖p - c‖` is finite
+    /// whenever `p - c` is).
+    ///
+    /// ```
+    /// let o = loft_flock::Obstacle::new(1e300, 1e300, 5.0, 100.0);
+    /// let d = o.surface_distance(nalgebra::Vector2::new(0.0, 110.0));
+    /// assert!(d.is_finite() && (d / 1e300 - 2f64.sqrt()).abs() < 1e-15);
+    /// ```
     pub fn surface_distance(&self, p: Vector2<f64>) -> f64 {
-        (p - self.centre()).norm() - self.radius
+        planar_distance(p.x - self.x, p.y - self.y) - self.radius
     }
 
     /// Envelope radius `ρ = R_o + R2_lim` (§4.3).
     pub fn envelope_radius(&self, r2_lim: f64) -> f64 {
         self.radius + r2_lim
+    }
+}
+
+/// `‖(dx, dy)‖`: `sqrt(dx² + dy²)` (bit for bit what `Vector2::norm` gives) where the
+/// square neither overflows nor underflows, `hypot` otherwise, so that no finite
+/// difference gives an infinite (or zero) distance.
+#[inline]
+pub(crate) fn planar_distance(dx: f64, dy: f64) -> f64 {
+    let squared = dx * dx + dy * dy;
+    if squared.is_finite() && squared >= f64::MIN_POSITIVE {
+        squared.sqrt()
+    } else {
+        dx.hypot(dy)
     }
 }
 

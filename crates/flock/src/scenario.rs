@@ -9,9 +9,13 @@ use crate::control::ControlParams;
 use crate::decision::ObjectiveParams;
 use crate::errors::ScenarioError;
 use crate::flocking::FlockingParams;
+use crate::limits::{
+    MAX_ANGLE, MAX_COORDINATE, MAX_DURATION, MAX_FLIGHT_TIME, MAX_GAIN, MAX_LENGTH, MAX_SPEED,
+    MIN_DURATION, MIN_LENGTH, MIN_SPEED,
+};
 use crate::metrics::MetricsSettings;
 use crate::model::{Integrator, ModelParams, UavState};
-use crate::perception::{AvoidanceParams, Obstacle};
+use crate::perception::{planar_distance, AvoidanceParams, Obstacle};
 
 /// The paper scenario as a TOML file (Tables 1–2 and §6 of the paper), embedded in the
 /// binary. `Scenario::paper()` equals this file parsed (a test checks it).
@@ -275,12 +279,17 @@ impl Scenario {
     }
 
     /// Checks the whole scenario: [`Scenario::validate_parameters`], then the initial
-    /// states (non-empty list, finite, speed and altitude rate within their
-    /// saturations, no two UAVs at the same horizontal position, no UAV inside or on
-    /// an obstacle envelope `‖P - c‖ <= R_o + R2_lim` below the obstacle's height).
+    /// states: a non-empty list; every component finite and within its range
+    /// ([`crate::limits`]: positions within ±`MAX_COORDINATE`, the yaw within
+    /// ±`MAX_ANGLE`, speed and altitude rate within their saturations); no two UAVs
+    /// closer horizontally than `flocking.r1_lim` (the flight would start in a
+    /// collision, `Cost4 = 1`); no UAV inside or on an obstacle envelope
+    /// `‖P - c‖ <= R_o + R2_lim` below the obstacle's height (it would start in
+    /// violation of `Cost3`).
     ///
     /// # Errors
-    /// The first problem found, naming the field and the value.
+    /// The first problem found, naming the field and the value (for a pair of UAVs,
+    /// the pair `(i, j)`, `i < j`, that comes first).
     pub fn validate(&self) -> Result<(), ScenarioError> {
         self.validate_parameters()?;
         if self.uavs.is_empty() {
@@ -297,6 +306,10 @@ impl Scenario {
             ] {
                 finite(&format!("uavs[{i}].{name}"), value)?;
             }
+            for (name, value) in [("x", s.x), ("y", s.y), ("h", s.h)] {
+                coordinate(&format!("uavs[{i}].{name}"), value)?;
+            }
+            within(&format!("uavs[{i}].psi"), s.psi, -MAX_ANGLE, MAX_ANGLE)?;
             within(
                 &format!("uavs[{i}].v"),
                 s.v,
@@ -310,21 +323,28 @@ impl Scenario {
                 self.model.lambda_max,
             )?;
         }
-        for i in 0..self.uavs.len() {
-            for j in i + 1..self.uavs.len() {
-                if self.uavs[i].horizontal_distance(&self.uavs[j]) == 0.0 {
-                    return Err(ScenarioError::CoincidentUavs {
-                        first: i,
-                        second: j,
-                        x: self.uavs[i].x,
-                        y: self.uavs[i].y,
-                    });
+        if let Some((first, second, distance)) =
+            closest_first_pair(&self.uavs, self.flocking.r1_lim)
+        {
+            return Err(if distance == 0.0 {
+                ScenarioError::CoincidentUavs {
+                    first,
+                    second,
+                    x: self.uavs[first].x,
+                    y: self.uavs[first].y,
                 }
-            }
+            } else {
+                ScenarioError::UavsTooClose {
+                    first,
+                    second,
+                    distance,
+                    r1_lim: self.flocking.r1_lim,
+                }
+            });
         }
         for (i, s) in self.uavs.iter().enumerate() {
             for (j, o) in self.obstacles.iter().enumerate() {
-                let distance = (s.horizontal_position() - o.centre()).norm();
+                let distance = planar_distance(s.x - o.x, s.y - o.y);
                 let envelope = o.envelope_radius(self.avoidance.r2_lim);
                 if distance <= envelope && s.h <= o.height {
                     return Err(ScenarioError::UavInsideEnvelope {
@@ -339,16 +359,18 @@ impl Scenario {
         Ok(())
     }
 
-    /// Checks every parameter and the obstacles, but not the UAV list (a swarm state in
-    /// mid-flight may legitimately be inside an envelope).
+    /// Checks every parameter and the obstacles, each within its finite range
+    /// ([`crate::limits`]), but not the UAV list (a swarm state in mid-flight may
+    /// legitimately be inside an envelope).
     ///
     /// # Errors
     /// The first problem found, naming the field and the value.
     pub fn validate_parameters(&self) -> Result<(), ScenarioError> {
         let s = &self.simulation;
-        positive("simulation.ts", s.ts)?;
+        duration("simulation.ts", s.ts)?;
         non_negative("simulation.t_max", s.t_max)?;
-        positive("simulation.sub_step", s.sub_step)?;
+        within("simulation.t_max", s.t_max, 0.0, MAX_FLIGHT_TIME)?;
+        duration("simulation.sub_step", s.sub_step)?;
         let ratio = s.ts / s.sub_step;
         if ratio > MAX_SUB_STEPS as f64 {
             return Err(ScenarioError::TooLarge {
@@ -373,15 +395,17 @@ impl Scenario {
         }
 
         let m = &self.model;
-        positive("model.tau_v", m.tau_v)?;
-        positive("model.tau_psi", m.tau_psi)?;
-        positive("model.tau_h", m.tau_h)?;
-        positive("model.tau_lambda", m.tau_lambda)?;
+        duration("model.tau_v", m.tau_v)?;
+        duration("model.tau_psi", m.tau_psi)?;
+        duration("model.tau_h", m.tau_h)?;
+        duration("model.tau_lambda", m.tau_lambda)?;
         positive("model.v_min", m.v_min)?;
+        within("model.v_min", m.v_min, MIN_SPEED, MAX_SPEED)?;
         positive("model.v_max", m.v_max)?;
+        within("model.v_max", m.v_max, MIN_SPEED, MAX_SPEED)?;
         ordered("model.v_min", m.v_min, "model.v_max", m.v_max)?;
-        finite("model.lambda_min", m.lambda_min)?;
-        finite("model.lambda_max", m.lambda_max)?;
+        within("model.lambda_min", m.lambda_min, -MAX_SPEED, MAX_SPEED)?;
+        within("model.lambda_max", m.lambda_max, -MAX_SPEED, MAX_SPEED)?;
         ordered(
             "model.lambda_min",
             m.lambda_min,
@@ -389,20 +413,25 @@ impl Scenario {
             m.lambda_max,
         )?;
         positive("model.n_max", m.n_max)?;
+        within("model.n_max", m.n_max, 0.0, MAX_GAIN)?;
         positive("model.g", m.g)?;
+        within("model.g", m.g, 0.0, MAX_GAIN)?;
 
         let f = &self.flocking;
-        non_negative("flocking.k_f", f.k_f)?;
-        non_negative("flocking.k_c", f.k_c)?;
-        non_negative("flocking.k_avn", f.k_avn)?;
-        non_negative("flocking.k_ahe", f.k_ahe)?;
-        non_negative("flocking.k_ve", f.k_ve)?;
+        gain("flocking.k_f", f.k_f)?;
+        gain("flocking.k_c", f.k_c)?;
+        gain("flocking.k_avn", f.k_avn)?;
+        gain("flocking.k_ahe", f.k_ahe)?;
+        gain("flocking.k_ve", f.k_ve)?;
         positive("flocking.r1_comm", f.r1_comm)?;
+        length("flocking.r1_comm", f.r1_comm)?;
         positive("flocking.r1_lim", f.r1_lim)?;
-        non_negative("flocking.r_desire", f.r_desire)?;
+        within("flocking.r1_lim", f.r1_lim, MIN_LENGTH, MAX_LENGTH)?;
+        length("flocking.r_desire", f.r_desire)?;
         finite("flocking.h_e", f.h_e)?;
+        coordinate("flocking.h_e", f.h_e)?;
         for (k, v) in f.ve.iter().enumerate() {
-            finite(&format!("flocking.ve[{k}]"), *v)?;
+            within(&format!("flocking.ve[{k}]"), *v, -MAX_SPEED, MAX_SPEED)?;
         }
         if f.expected_speed() == 0.0 {
             return Err(ScenarioError::ZeroExpectedVelocity { ve: f.ve });
@@ -410,6 +439,7 @@ impl Scenario {
 
         let a = &self.avoidance;
         positive("avoidance.r2_comm", a.r2_comm)?;
+        length("avoidance.r2_comm", a.r2_comm)?;
         positive("avoidance.theta_lim", a.theta_lim)?;
         within(
             "avoidance.theta_lim",
@@ -418,20 +448,31 @@ impl Scenario {
             std::f64::consts::PI,
         )?;
         non_negative("avoidance.r2_lim", a.r2_lim)?;
+        if a.r2_lim != 0.0 && !(MIN_LENGTH..=MAX_LENGTH).contains(&a.r2_lim) {
+            return Err(ScenarioError::NotZeroOrWithin {
+                field: "avoidance.r2_lim".to_string(),
+                value: a.r2_lim,
+                min: MIN_LENGTH,
+                max: MAX_LENGTH,
+            });
+        }
 
+        // Thresholds that are only compared: any finite non-negative value is safe.
         let c = &self.control;
         non_negative("control.u_lim", c.u_lim)?;
         non_negative("control.speed_tolerance", c.speed_tolerance)?;
         non_negative("control.yaw_tolerance", c.yaw_tolerance)?;
 
-        non_negative("objectives.f1", self.objectives.f1)?;
-        non_negative("objectives.f2", self.objectives.f2)?;
+        gain("objectives.f1", self.objectives.f1)?;
+        gain("objectives.f2", self.objectives.f2)?;
 
         for (j, o) in self.obstacles.iter().enumerate() {
             finite(&format!("obstacles[{j}].x"), o.x)?;
             finite(&format!("obstacles[{j}].y"), o.y)?;
-            non_negative(&format!("obstacles[{j}].radius"), o.radius)?;
-            non_negative(&format!("obstacles[{j}].height"), o.height)?;
+            coordinate(&format!("obstacles[{j}].x"), o.x)?;
+            coordinate(&format!("obstacles[{j}].y"), o.y)?;
+            length(&format!("obstacles[{j}].radius"), o.radius)?;
+            length(&format!("obstacles[{j}].height"), o.height)?;
         }
         let t = &self.metrics;
         non_negative("metrics.speed_tolerance", t.speed_tolerance)?;
@@ -450,6 +491,33 @@ impl Scenario {
         }
         Ok(())
     }
+}
+
+/// The pair `(i, j)`, `i < j`, that comes first among the UAVs closer horizontally
+/// than `limit` (`d <= limit`), with its distance.
+///
+/// A sweep over the UAVs sorted by `x` (a pair further apart in `x` than `limit` is
+/// further apart than `limit`): O(n log n) plus the pairs within `limit` in `x`,
+/// instead of every pair.
+fn closest_first_pair(uavs: &[UavState], limit: f64) -> Option<(usize, usize, f64)> {
+    let mut order: Vec<usize> = (0..uavs.len()).collect();
+    order.sort_by(|&a, &b| uavs[a].x.total_cmp(&uavs[b].x).then(a.cmp(&b)));
+    let mut first: Option<(usize, usize, f64)> = None;
+    for (k, &a) in order.iter().enumerate() {
+        for &b in &order[k + 1..] {
+            if uavs[b].x - uavs[a].x > limit {
+                break;
+            }
+            let d = uavs[a].horizontal_distance(&uavs[b]);
+            if d <= limit {
+                let pair = (a.min(b), a.max(b));
+                if first.is_none_or(|(i, j, _)| pair < (i, j)) {
+                    first = Some((pair.0, pair.1, d));
+                }
+            }
+        }
+    }
+    first
 }
 
 fn finite(field: &str, value: f64) -> Result<(), ScenarioError> {
@@ -499,6 +567,29 @@ fn within(field: &str, value: f64, min: f64, max: f64) -> Result<(), ScenarioErr
             max,
         })
     }
+}
+
+/// A position coordinate: finite and within ±[`MAX_COORDINATE`].
+fn coordinate(field: &str, value: f64) -> Result<(), ScenarioError> {
+    within(field, value, -MAX_COORDINATE, MAX_COORDINATE)
+}
+
+/// A length: within `[0, MAX_LENGTH]` (`Negative` below 0).
+fn length(field: &str, value: f64) -> Result<(), ScenarioError> {
+    non_negative(field, value)?;
+    within(field, value, 0.0, MAX_LENGTH)
+}
+
+/// A duration: positive and within `[MIN_DURATION, MAX_DURATION]`.
+fn duration(field: &str, value: f64) -> Result<(), ScenarioError> {
+    positive(field, value)?;
+    within(field, value, MIN_DURATION, MAX_DURATION)
+}
+
+/// A gain or factor: within `[0, MAX_GAIN]` (`Negative` below 0).
+fn gain(field: &str, value: f64) -> Result<(), ScenarioError> {
+    non_negative(field, value)?;
+    within(field, value, 0.0, MAX_GAIN)
 }
 
 fn ordered(

@@ -7,16 +7,20 @@
 //! UAVs decide from the states at `t`, decisions in parallel with rayon, the result
 //! independent of the thread count); the seed's sequential order is an option.
 
-use loft_core::{derive_seed, Budget, NoopObserver, Optimizer};
+use loft_core::{
+    derive_seed, Bounds, Budget, EvaluationCounts, NoopObserver, Optimizer, Population,
+};
 use rayon::prelude::*;
 
 use crate::angles::wrap_angle;
 use crate::decision::DecisionProblem;
-use crate::errors::FlockError;
-use crate::flight::{Flight, StepRecord};
+use crate::errors::{FlockError, OutcomeDefect, StreamError};
+use crate::flight::{Flight, FlightSummary, StepRecord, StepSink};
+use crate::limits::MAX_STORED_LOG_BYTES;
+use crate::metrics::MetricsAccumulator;
 use crate::model::UavState;
-use crate::scenario::{Scenario, UpdateOrder};
-use crate::selection::try_select;
+use crate::scenario::{Scenario, UpdateOrder, WeightLayout};
+use crate::selection::{try_select, SelectionProblem};
 
 /// Where a flight is, reported after every control step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,7 +34,9 @@ pub struct FlightProgress {
 }
 
 /// Flies `scenario` with `optimizer` deciding every UAV's weights at every step
-/// within `budget` (per decision), reproducibly from `seed`.
+/// within `budget` (per decision), reproducibly from `seed`, and keeps the whole step
+/// log in the returned [`Flight`]. For a flight too large to keep (many UAVs, many
+/// steps), [`fly_with_sink`] streams the log instead.
 ///
 /// ```
 /// use loft_core::Budget;
@@ -45,9 +51,13 @@ pub struct FlightProgress {
 /// ```
 ///
 /// # Errors
-/// [`FlockError::Scenario`] for an invalid scenario, [`FlockError::Optimizer`] when the
-/// optimizer fails (naming step and UAV), [`FlockError::UnusableOutcome`] for an
-/// outcome Eq. 24 cannot use, [`FlockError::NonFiniteState`] if a state becomes NaN.
+/// [`FlockError::Scenario`] for an invalid scenario, [`FlockError::LogTooLarge`] if
+/// the log would exceed [`MAX_STORED_LOG_BYTES`](crate::limits::MAX_STORED_LOG_BYTES),
+/// [`FlockError::Optimizer`] when the optimizer fails (naming step and UAV),
+/// [`FlockError::UnusableOutcome`] for an outcome that cannot be flown (an
+/// inconsistent population, one Eq. 24 cannot choose from, chosen weights that are
+/// not finite or outside the decision bounds), [`FlockError::NonFiniteState`] if a
+/// state becomes NaN.
 pub fn fly(
     scenario: &Scenario,
     optimizer: &dyn Optimizer,
@@ -69,6 +79,154 @@ pub fn fly_with_progress(
     progress: &mut dyn FnMut(FlightProgress),
 ) -> Result<Flight, FlockError> {
     scenario.validate()?;
+    check_stored_size(scenario)?;
+    let n = scenario.uavs.len();
+    let steps = scenario.steps();
+    let mut records = Vec::with_capacity(steps * n);
+    let final_states = run_steps(
+        scenario,
+        optimizer,
+        budget,
+        seed,
+        &mut |_, step_records| {
+            records.extend(step_records);
+            Ok::<(), FlockError>(())
+        },
+        progress,
+    )?;
+    Ok(Flight {
+        scenario: scenario.name.clone(),
+        optimizer: optimizer.name().to_string(),
+        seed,
+        budget,
+        ts: scenario.simulation.ts,
+        uavs: n,
+        steps,
+        weight_layout: scenario.simulation.weight_layout,
+        records,
+        final_states,
+    })
+}
+
+/// As [`fly_with_progress`], but the step log goes to `sink` one control step at a
+/// time instead of being kept, and the metrics are computed as the flight goes
+/// ([`MetricsAccumulator`]): memory does not grow with the number of steps. The
+/// flight is the same as [`fly`]'s, bit for bit, and so are the records the sink
+/// receives and the metrics.
+///
+/// ```
+/// use loft_core::Budget;
+/// use loft_flock::{fly, fly_with_sink, RandomSearch, Scenario, StepRecord};
+/// let mut scenario = Scenario::paper();
+/// scenario.simulation.t_max = 3.0;
+/// let optimizer = RandomSearch::new(40);
+/// let mut fallbacks = 0;
+/// let mut sink = |records: &[StepRecord]| {
+///     fallbacks += records.iter().filter(|r| r.fallback).count();
+///     Ok(())
+/// };
+/// let summary = fly_with_sink(&scenario, &optimizer, Budget::evaluations(40), 5, &mut sink, &mut |_| {})?;
+/// let flight = fly(&scenario, &optimizer, Budget::evaluations(40), 5)?;
+/// assert_eq!(summary.final_states, flight.final_states);
+/// assert_eq!(summary.metrics, flight.metrics(&scenario));
+/// assert_eq!(fallbacks as u64, summary.metrics.infeasible_decisions);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// [`StreamError::Flight`] as [`fly`] (but never `LogTooLarge`),
+/// [`StreamError::Sink`] when the sink fails (the flight stops there).
+pub fn fly_with_sink(
+    scenario: &Scenario,
+    optimizer: &dyn Optimizer,
+    budget: Budget,
+    seed: u64,
+    sink: &mut dyn StepSink,
+    progress: &mut dyn FnMut(FlightProgress),
+) -> Result<FlightSummary, StreamError> {
+    scenario.validate().map_err(FlockError::from)?;
+    let n = scenario.uavs.len();
+    let steps = scenario.steps();
+    let ts = scenario.simulation.ts;
+    let mut accumulator = MetricsAccumulator::new(scenario);
+    let mut evaluations = EvaluationCounts::default();
+    let final_states = run_steps::<StreamError>(
+        scenario,
+        optimizer,
+        budget,
+        seed,
+        &mut |step, records| {
+            sink.step(&records)
+                .map_err(|source| StreamError::Sink {
+                    step,
+                    steps,
+                    source,
+                })?;
+            for r in &records {
+                evaluations.base += r.evaluations;
+                evaluations.recreations += r.recreations;
+            }
+            accumulator.push_step(&records);
+            Ok(())
+        },
+        progress,
+    )?;
+    sink.finish(steps, steps as f64 * ts, &final_states)
+        .map_err(|source| StreamError::Sink {
+            step: steps,
+            steps,
+            source,
+        })?;
+    let (metrics, uav_metrics) = accumulator.finish(&final_states);
+    Ok(FlightSummary {
+        scenario: scenario.name.clone(),
+        optimizer: optimizer.name().to_string(),
+        seed,
+        budget,
+        ts,
+        uavs: n,
+        steps,
+        weight_layout: scenario.simulation.weight_layout,
+        final_states,
+        evaluations,
+        metrics,
+        uav_metrics,
+    })
+}
+
+/// Refuses a flight whose kept log would exceed `MAX_STORED_LOG_BYTES` (a lower
+/// estimate: the records and the weights they must hold).
+fn check_stored_size(scenario: &Scenario) -> Result<(), FlockError> {
+    let (steps, uavs) = (scenario.steps(), scenario.uavs.len());
+    let weights = match scenario.simulation.weight_layout {
+        WeightLayout::Paper => uavs,
+        WeightLayout::Compact => 1,
+    };
+    let per_record = (std::mem::size_of::<StepRecord>() + weights * std::mem::size_of::<f64>()) as u64;
+    let estimated_bytes = (steps as u64)
+        .saturating_mul(uavs as u64)
+        .saturating_mul(per_record);
+    if estimated_bytes > MAX_STORED_LOG_BYTES {
+        return Err(FlockError::LogTooLarge {
+            steps,
+            uavs,
+            estimated_bytes,
+            max_bytes: MAX_STORED_LOG_BYTES,
+        });
+    }
+    Ok(())
+}
+
+/// The control loop of a validated scenario: hands every step's records (in UAV
+/// order) to `on_step` and returns the final states.
+fn run_steps<E: From<FlockError>>(
+    scenario: &Scenario,
+    optimizer: &dyn Optimizer,
+    budget: Budget,
+    seed: u64,
+    on_step: &mut dyn FnMut(usize, Vec<StepRecord>) -> Result<(), E>,
+    progress: &mut dyn FnMut(FlightProgress),
+) -> Result<Vec<UavState>, E> {
     let n = scenario.uavs.len();
     let steps = scenario.steps();
     let ts = scenario.simulation.ts;
@@ -80,7 +238,6 @@ pub fn fly_with_progress(
             ..*s
         })
         .collect();
-    let mut records = Vec::with_capacity(steps * n);
     for step in 0..steps {
         let t = step as f64 * ts;
         let decided: Vec<(StepRecord, UavState)> = match scenario.simulation.update_order {
@@ -104,27 +261,19 @@ pub fn fly_with_progress(
                 out
             }
         };
+        let mut records = Vec::with_capacity(n);
         for (uav, (record, next)) in decided.into_iter().enumerate() {
             records.push(record);
             states[uav] = next;
         }
+        on_step(step, records)?;
         progress(FlightProgress {
             completed: step + 1,
             steps,
             t: (step + 1) as f64 * ts,
         });
     }
-    Ok(Flight {
-        scenario: scenario.name.clone(),
-        optimizer: optimizer.name().to_string(),
-        seed,
-        budget,
-        ts,
-        uavs: n,
-        steps,
-        records,
-        final_states: states,
-    })
+    Ok(states)
 }
 
 /// One decision of UAV `uav` at step `step`, and its state at `t + ts`.
@@ -149,22 +298,29 @@ fn decide(
             uav,
             source,
         })?;
-    let unusable = |reason: String| FlockError::UnusableOutcome {
+    let unusable = |reason: OutcomeDefect| FlockError::UnusableOutcome {
         optimizer: optimizer.name().to_string(),
         step,
         uav,
         reason,
     };
-    if outcome.population.dimension() != loft_core::Problem::dimension(&problem) {
-        return Err(unusable(format!(
-            "population dimension {} differs from the problem's {}",
-            outcome.population.dimension(),
-            loft_core::Problem::dimension(&problem)
-        )));
-    }
-    let selection = try_select(&outcome.population, &outcome.first_front)
-        .map_err(|p| unusable(p.to_string()))?;
-    let w = outcome.population.decision(selection.index);
+    let population = &outcome.population;
+    check_population(population, &problem).map_err(unusable)?;
+    let selection = try_select(population, &outcome.first_front).map_err(|p| {
+        unusable(match p {
+            SelectionProblem::Empty => OutcomeDefect::EmptyPopulation,
+            SelectionProblem::TooFewObjectives(got) => OutcomeDefect::Objectives {
+                expected: 2,
+                got,
+            },
+            SelectionProblem::FrontIndex(index) => OutcomeDefect::FrontIndex {
+                index,
+                len: population.len(),
+            },
+        })
+    })?;
+    let w = population.decision(selection.index);
+    check_weights(selection.index, w, loft_core::Problem::bounds(&problem)).map_err(unusable)?;
     // The real motion is the chosen candidate's prediction (the extra evaluation is
     // not charged to the optimizer's budget).
     let prediction = problem.predict(w)?;
@@ -186,7 +342,11 @@ fn decide(
         theta_m: perception.theta_m,
         aim: perception.aim,
         neighbours: problem.neighbours().len(),
-        weights: problem.paper_weights(w)?,
+        neighbour_ids: problem.neighbours().to_vec(),
+        weight_layout: problem.layout(),
+        // The decision vector as flown: in the paper's layout `n` components (what
+        // `paper_weights` gives), in the compact one `1 + |N_i|`.
+        weights: w.to_vec(),
         cost1: prediction.costs.cost1,
         cost2: prediction.costs.cost2,
         cost3: prediction.costs.cost3,
@@ -198,4 +358,66 @@ fn decide(
         fallback: selection.fallback,
     };
     Ok((record, prediction.state))
+}
+
+/// The population's shape: the problem's dimension and objective count, and
+/// row-major parts of consistent lengths (a population built with
+/// `Population::from_parts` from ragged vectors would misalign its rows).
+fn check_population(population: &Population, problem: &DecisionProblem) -> Result<(), OutcomeDefect> {
+    let expected = loft_core::Problem::dimension(problem);
+    if population.dimension() != expected {
+        return Err(OutcomeDefect::Dimension {
+            expected,
+            got: population.dimension(),
+        });
+    }
+    let objectives = loft_core::Problem::objectives(problem);
+    if population.objective_count() != objectives {
+        return Err(OutcomeDefect::Objectives {
+            expected: objectives,
+            got: population.objective_count(),
+        });
+    }
+    let candidates = population.len();
+    let decisions = population.decision_matrix().len();
+    let objective_values = population.objective_matrix().len();
+    if candidates.checked_mul(population.dimension()) != Some(decisions)
+        || candidates.checked_mul(population.objective_count()) != Some(objective_values)
+    {
+        return Err(OutcomeDefect::Inconsistent {
+            candidates,
+            decisions,
+            dimension: population.dimension(),
+            objective_values,
+            objectives: population.objective_count(),
+        });
+    }
+    Ok(())
+}
+
+/// The chosen weights are a point of the decision space: finite, within the bounds.
+fn check_weights(candidate: usize, w: &[f64], bounds: &Bounds) -> Result<(), OutcomeDefect> {
+    for (component, (&value, (&lower, &upper))) in w
+        .iter()
+        .zip(bounds.lower().iter().zip(bounds.upper()))
+        .enumerate()
+    {
+        if !value.is_finite() {
+            return Err(OutcomeDefect::NonFiniteWeight {
+                candidate,
+                component,
+                value,
+            });
+        }
+        if !(lower..=upper).contains(&value) {
+            return Err(OutcomeDefect::WeightOutOfBounds {
+                candidate,
+                component,
+                value,
+                lower,
+                upper,
+            });
+        }
+    }
+    Ok(())
 }
