@@ -401,7 +401,10 @@ fn check_state(uav: usize, s: &UavState) -> Result<(), FlockError> {
         ("psi", s.psi, MAX_ANGLE),
         ("lambda", s.lambda, MAX_SPEED),
     ];
-    match components.iter().find(|(_, value, limit)| value.abs() > *limit) {
+    match components
+        .iter()
+        .find(|(_, value, limit)| value.abs() > *limit)
+    {
         Some(&(component, value, limit)) => Err(FlockError::StateOutOfRange {
             uav,
             component,

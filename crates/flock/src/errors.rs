@@ -310,7 +310,9 @@ pub enum OutcomeDefect {
         len: usize,
     },
     /// A component of the chosen weight vector is NaN or infinite.
-    #[error("the chosen candidate {candidate} has a non-finite weight: component {component} = {value}")]
+    #[error(
+        "the chosen candidate {candidate} has a non-finite weight: component {component} = {value}"
+    )]
     NonFiniteWeight {
         /// The chosen candidate (index into the population).
         candidate: usize,
@@ -393,7 +395,15 @@ mod tests {
         assert_eq!(shown(f64::NAN), "NaN");
         assert_eq!(shown(f64::NEG_INFINITY), "-inf");
         // Every shown number parses back to itself.
-        for v in [2e200, 1e-6, 123.456, 1e16, 9.999e15, f64::MAX, f64::MIN_POSITIVE] {
+        for v in [
+            2e200,
+            1e-6,
+            123.456,
+            1e16,
+            9.999e15,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+        ] {
             assert_eq!(shown(v).parse::<f64>().unwrap(), v);
         }
     }

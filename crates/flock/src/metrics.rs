@@ -268,7 +268,10 @@ impl Flight {
     fn accumulated(&self, scenario: &Scenario) -> (FlightMetrics, Vec<UavMetrics>) {
         let mut accumulator = MetricsAccumulator::with_shape(scenario, self.uavs, self.ts);
         for k in 0..self.steps {
-            accumulator.push_step(self.step_records(k));
+            // Whatever records a truncated flight has of step k.
+            let start = k.saturating_mul(self.uavs).min(self.records.len());
+            let end = start.saturating_add(self.uavs).min(self.records.len());
+            accumulator.push_step(&self.records[start..end]);
         }
         accumulator.finish(&self.final_states)
     }
@@ -382,23 +385,28 @@ impl<'a> MetricsAccumulator<'a> {
     }
 
     /// Feeds the records of the next control step (in UAV order; one per UAV). A step
-    /// with a record missing counts as a sample at which the swarm metrics are
-    /// undefined (as in a truncated [`Flight`]).
+    /// with records missing (a truncated [`Flight`]) counts as a sample at which the
+    /// swarm metrics are undefined and the swarm is not converged, and its
+    /// `Σ Cost` are left out of the integrals; its records still count as decisions
+    /// and in the per-UAV metrics.
     pub fn push_step(&mut self, records: &[StepRecord]) {
+        let complete = records.len() == self.uavs;
         self.decisions += records.len() as u64;
         for r in records {
             self.base_evaluations += r.evaluations;
             self.recreations += r.recreations;
             self.infeasible_decisions += u64::from(r.fallback);
         }
-        self.cost1_sum += records.iter().map(|r| r.cost1).sum::<f64>();
-        self.cost2_sum += records.iter().map(|r| r.cost2).sum::<f64>();
+        if complete {
+            self.cost1_sum += records.iter().map(|r| r.cost1).sum::<f64>();
+            self.cost2_sum += records.iter().map(|r| r.cost2).sum::<f64>();
+        }
         let t = self.time(self.samples);
         for (uav, r) in records.iter().take(self.uavs).enumerate() {
             self.uav_sample(uav, t, &r.state, &r.detected_obstacles);
         }
         let states: Vec<UavState> = records.iter().take(self.uavs).map(|r| r.state).collect();
-        self.swarm_sample(&states, records.len() == self.uavs);
+        self.swarm_sample(&states, complete);
     }
 
     /// Feeds the final states (`t = steps · ts`) and returns the flight metrics and
@@ -492,9 +500,7 @@ impl<'a> MetricsAccumulator<'a> {
             self.formation_sum += f;
             self.formation_samples += 1;
         }
-        let components = (0..states.len())
-            .filter(|&i| find(parent, i) == i)
-            .count() as u64;
+        let components = (0..states.len()).filter(|&i| find(parent, i) == i).count() as u64;
         self.components_max = self.components_max.max(components);
         let (mut sx, mut sy, mut norms) = (0.0, 0.0, 0.0);
         for s in states {
@@ -565,7 +571,8 @@ impl<'a> MetricsAccumulator<'a> {
             per_uav.iter().map(|m| m.mean_speed).sum::<f64>() / per_uav.len() as f64
         };
         let progress: Vec<f64> = per_uav.iter().map(|m| m.final_progress).collect();
-        let (formation_final, polarisation_final, components_final) = last.unwrap_or((None, 1.0, 0));
+        let (formation_final, polarisation_final, components_final) =
+            last.unwrap_or((None, 1.0, 0));
         let metrics = FlightMetrics {
             all_passed_time: all_of(&|m| m.passed_time),
             region_iv_entry_time,

@@ -156,12 +156,11 @@ pub fn fly_with_sink(
         budget,
         seed,
         &mut |step, records| {
-            sink.step(&records)
-                .map_err(|source| StreamError::Sink {
-                    step,
-                    steps,
-                    source,
-                })?;
+            sink.step(&records).map_err(|source| StreamError::Sink {
+                step,
+                steps,
+                source,
+            })?;
             for r in &records {
                 evaluations.base += r.evaluations;
                 evaluations.recreations += r.recreations;
@@ -202,7 +201,8 @@ fn check_stored_size(scenario: &Scenario) -> Result<(), FlockError> {
         WeightLayout::Paper => uavs,
         WeightLayout::Compact => 1,
     };
-    let per_record = (std::mem::size_of::<StepRecord>() + weights * std::mem::size_of::<f64>()) as u64;
+    let per_record =
+        (std::mem::size_of::<StepRecord>() + weights * std::mem::size_of::<f64>()) as u64;
     let estimated_bytes = (steps as u64)
         .saturating_mul(uavs as u64)
         .saturating_mul(per_record);
@@ -309,10 +309,9 @@ fn decide(
     let selection = try_select(population, &outcome.first_front).map_err(|p| {
         unusable(match p {
             SelectionProblem::Empty => OutcomeDefect::EmptyPopulation,
-            SelectionProblem::TooFewObjectives(got) => OutcomeDefect::Objectives {
-                expected: 2,
-                got,
-            },
+            SelectionProblem::TooFewObjectives(got) => {
+                OutcomeDefect::Objectives { expected: 2, got }
+            }
             SelectionProblem::FrontIndex(index) => OutcomeDefect::FrontIndex {
                 index,
                 len: population.len(),
@@ -363,7 +362,10 @@ fn decide(
 /// The population's shape: the problem's dimension and objective count, and
 /// row-major parts of consistent lengths (a population built with
 /// `Population::from_parts` from ragged vectors would misalign its rows).
-fn check_population(population: &Population, problem: &DecisionProblem) -> Result<(), OutcomeDefect> {
+fn check_population(
+    population: &Population,
+    problem: &DecisionProblem,
+) -> Result<(), OutcomeDefect> {
     let expected = loft_core::Problem::dimension(problem);
     if population.dimension() != expected {
         return Err(OutcomeDefect::Dimension {
