@@ -609,6 +609,24 @@ fn samples_with_never(results: &FlockingResults, name: &str) -> Vec<(String, Vec
     samples(results, name)
 }
 
+/// Writes a flight's step log straight into its file (buffered), not through a copy
+/// of the whole CSV in memory.
+fn write_step_log(
+    folder: &OutputFolder,
+    relative: &str,
+    flight: &loft_flock::Flight,
+) -> Result<()> {
+    let output = |e: std::io::Error| HarnessError::Output {
+        path: folder.target().join(relative).display().to_string(),
+        message: e.to_string(),
+    };
+    let file = std::fs::File::create(folder.file(relative)?).map_err(output)?;
+    let mut out = std::io::BufWriter::new(file);
+    flight.write_csv(&mut out).map_err(output)?;
+    out.into_inner().map_err(|e| output(e.into_error()))?;
+    Ok(())
+}
+
 /// Writes every output of a flocking experiment into `folder`; returns the
 /// terminal summary.
 ///
@@ -630,16 +648,10 @@ pub fn write_flocking_report(results: &FlockingResults, folder: &OutputFolder) -
         })?;
     folder.write("scenario.toml", toml)?;
     for r in &results.runs {
-        let mut csv = Vec::new();
-        r.flight
-            .write_csv(&mut csv)
-            .map_err(|e| HarnessError::Output {
-                path: "flights".into(),
-                message: e.to_string(),
-            })?;
-        folder.write(
+        write_step_log(
+            folder,
             &format!("flights/{}-seed{:02}.csv", r.algorithm, r.seed_index),
-            csv,
+            &r.flight,
         )?;
     }
     folder.write("summary.md", summary_markdown(results)?)?;
