@@ -153,7 +153,9 @@ impl Default for OptimizerSettings {
 ///
 /// `Scenario::default()` = `Scenario::paper()`. In a TOML file every field defaults to
 /// the paper's value, unknown fields are rejected, and a list given in the file
-/// (`[[uavs]]`, `[[obstacles]]`) replaces the paper's list.
+/// (`[[uavs]]`, `[[obstacles]]`) replaces the paper's list. Every number must lie in
+/// its physical range (the table of [`crate::limits`]: e.g. coordinates within
+/// ±1e7 m), and the start must be collision-free ([`Scenario::validate`]).
 ///
 /// ```
 /// use loft_flock::Scenario;

@@ -110,7 +110,7 @@ fn every_numeric_field_is_range_checked() {
         format!("[[uavs]]\n{}\n", body.join("\n"))
     };
     let obstacle = |key: &str| {
-        let mut fields = vec![
+        let mut fields = [
             ("x", "300.0"),
             ("y", "0.0"),
             ("radius", "5.0"),
