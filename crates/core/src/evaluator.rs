@@ -377,7 +377,11 @@ fn shape_changed(problem: &str, expected: usize, got: usize) -> EvaluationError 
 
 #[cold]
 #[inline(never)]
-fn panicked(problem: &str, evaluation: u64, payload: Box<dyn std::any::Any + Send>) -> EvaluationError {
+fn panicked(
+    problem: &str,
+    evaluation: u64,
+    payload: Box<dyn std::any::Any + Send>,
+) -> EvaluationError {
     let message = payload
         .downcast_ref::<&str>()
         .map(|s| s.to_string())

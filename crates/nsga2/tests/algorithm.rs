@@ -398,7 +398,10 @@ fn mark_infeasible_never_leaves_a_nan_member_feasible() {
     assert_eq!(out.population.len(), 20);
     assert!(out.population.violations().iter().all(|&v| v == f64::MAX));
     for &i in &out.first_front {
-        assert!(out.population.violations()[i] > 0.0, "member {i} reported feasible");
+        assert!(
+            out.population.violations()[i] > 0.0,
+            "member {i} reported feasible"
+        );
     }
 }
 

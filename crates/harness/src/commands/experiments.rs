@@ -6,7 +6,7 @@ use loft_flock::Scenario;
 
 use crate::algorithms::Algorithm;
 use crate::errors::{HarnessError, Result};
-use crate::flocking::{check_flocking, fly_once, FlockingConfig, FlockingResults};
+use crate::flocking::{check_flocking, fly_once_into, FlockingConfig, FlockingResults};
 use crate::output::{default_folder, replaced_note, OutputFolder, Overwrite};
 use crate::report::{csv_number, statistic_value, CsvWriter};
 use crate::report::{
@@ -154,7 +154,11 @@ pub fn fly(options: &FlyOptions) -> Result<String> {
     };
     let folder = OutputFolder::begin(&target, options.overwrite)?;
     let started = std::time::Instant::now();
-    let run = fly_once(
+    // The step log streams to disk: a large swarm's flight never has to
+    // fit in memory (the figures are drawn only for flights small enough).
+    let logged = fly_once_into(
+        &folder,
+        "flight.csv",
         &config.scenario,
         options.algorithm,
         &budget,
@@ -162,14 +166,6 @@ pub fn fly(options: &FlyOptions) -> Result<String> {
         options.seed,
         options.jitter,
     )?;
-    let mut csv = Vec::new();
-    run.flight
-        .write_csv(&mut csv)
-        .map_err(|e| HarnessError::Output {
-            path: target.join("flight.csv").display().to_string(),
-            message: e.to_string(),
-        })?;
-    folder.write("flight.csv", csv)?;
     let mut table = CsvWriter::with_header(&["metric", "value"]);
     let mut printed = format!(
         "{} on {} (seed {}), {}\n\n| metric | value |\n|---|---|\n",
@@ -178,7 +174,7 @@ pub fn fly(options: &FlyOptions) -> Result<String> {
         options.seed,
         budget.rule()
     );
-    for (name, value) in run.metrics.fields() {
+    for (name, value) in logged.metrics().fields() {
         let v = statistic_value(name, value);
         table.row([name.to_string(), csv_number(v)]);
         printed.push_str(&format!(
@@ -188,21 +184,28 @@ pub fn fly(options: &FlyOptions) -> Result<String> {
         ));
     }
     folder.write("metrics.csv", table.finish())?;
-    let json = serde_json::to_string_pretty(&run.metrics).map_err(|e| HarnessError::Output {
-        path: target.join("metrics.json").display().to_string(),
-        message: e.to_string(),
-    })?;
+    let json =
+        serde_json::to_string_pretty(logged.metrics()).map_err(|e| HarnessError::Output {
+            path: target.join("metrics.json").display().to_string(),
+            message: e.to_string(),
+        })?;
     folder.write("metrics.json", json)?;
-    let results = FlockingResults {
-        config: config.clone(),
-        budget,
-        runs: vec![run],
-        wall_seconds: started.elapsed().as_secs_f64(),
+    let figures = match logged.run {
+        Some(run) => {
+            let results = FlockingResults {
+                config: config.clone(),
+                budget,
+                runs: vec![run],
+                wall_seconds: started.elapsed().as_secs_f64(),
+            };
+            write_flight_figures(&results, &folder)?;
+            "figures"
+        }
+        None => "no figures: the flight is too large to draw",
     };
-    write_flight_figures(&results, &folder)?;
     let (written, replaced) = folder.commit()?;
     printed.push_str(&format!(
-        "\nWrote {}/ (flight.csv, metrics.csv, metrics.json, figures){}.\n",
+        "\nWrote {}/ (flight.csv, metrics.csv, metrics.json, {figures}){}.\n",
         written.display(),
         replaced_note(replaced)
     ));
