@@ -22,11 +22,21 @@ pub enum ScenarioError {
         /// The operating system's message.
         message: String,
     },
-    /// Not valid TOML, a value of the wrong type, or an unknown field (the message
-    /// names the field and its line).
+    /// Not valid TOML, a value of the wrong type, or an unknown field, at a
+    /// place in the text.
+    #[error("line {line}, column {column}: {message}")]
+    Syntax {
+        /// 1-based line of the offending text.
+        line: usize,
+        /// 1-based column (in characters).
+        column: usize,
+        /// The TOML parser's message, on one line, control characters escaped.
+        message: String,
+    },
+    /// TOML that cannot be read or written, without a place in the text.
     #[error("invalid scenario: {message}")]
     Parse {
-        /// The TOML parser's message.
+        /// The TOML library's message.
         message: String,
     },
     /// A NaN or infinite value.

@@ -242,12 +242,11 @@ impl Scenario {
     /// Parses and validates a scenario from TOML text.
     ///
     /// # Errors
-    /// [`ScenarioError::Parse`] (syntax, types, unknown fields) or any validation error
-    /// of [`Scenario::validate`].
+    /// [`ScenarioError::Syntax`] (syntax, types, unknown fields: one line with
+    /// the line, column and cause) or any validation error of
+    /// [`Scenario::validate`].
     pub fn from_toml_str(text: &str) -> Result<Self, ScenarioError> {
-        let scenario: Scenario = toml::from_str(text).map_err(|e| ScenarioError::Parse {
-            message: e.to_string(),
-        })?;
+        let scenario: Scenario = toml::from_str(text).map_err(|e| syntax_error(text, &e))?;
         scenario.validate()?;
         Ok(scenario)
     }
@@ -609,6 +608,31 @@ fn ordered(
             upper_field: upper_field.to_string(),
             upper,
         })
+    }
+}
+
+/// The TOML parser's error as one line: where (line and column of the start
+/// of its span) and why (its message without the quoted source, control
+/// characters escaped).
+fn syntax_error(text: &str, e: &toml::de::Error) -> ScenarioError {
+    let mut start = e.span().map_or(0, |span| span.start).min(text.len());
+    while !text.is_char_boundary(start) {
+        start -= 1;
+    }
+    let before = &text[..start];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    let message = e
+        .message()
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+        .escape_debug()
+        .to_string();
+    ScenarioError::Syntax {
+        line,
+        column,
+        message,
     }
 }
 

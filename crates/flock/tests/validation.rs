@@ -1,4 +1,4 @@
-//! Scenario validation against hostile values (issue 18, items 11 and 20): every
+//! Scenario validation against hostile values: every
 //! numeric field within its documented physical range (`loft_flock::limits`), no
 //! derived quantity that overflows, no flight that starts in a collision.
 
@@ -459,6 +459,55 @@ proptest! {
         prop_assert!(flight.final_states.iter().all(UavState::is_finite));
         for (name, value) in flight.metrics(&s).fields() {
             prop_assert!(value.is_none_or(f64::is_finite), "{name} = {value:?}");
+        }
+    }
+}
+
+/// A TOML error is one line that starts with the place and names the cause
+/// (the parser's own message puts the cause on the fifth of six lines).
+#[test]
+fn toml_errors_are_one_line_with_line_column_and_cause() {
+    let cases = [
+        ("name = \"x\"\n[simulation]\nfoo = 1\n", "line 3, column 1: unknown field `foo`"),
+        ("name = \"x\"\n[simulation]\nts = \"fast\"\n", "line 3, column 6: invalid type"),
+        ("name = \"x\"\n[simulation\n", "line 2, column"),
+        ("name = \"été\"\nbad key = 1\n", "line 2, column 5"),
+    ];
+    for (text, expected) in cases {
+        let e = Scenario::from_toml_str(text).unwrap_err();
+        let message = e.to_string();
+        assert!(matches!(e, ScenarioError::Syntax { .. }), "{e:?}");
+        assert!(message.starts_with(expected), "{message:?} does not start with {expected:?}");
+        assert!(!message.contains('\n'), "{message:?}");
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(1000))]
+
+    /// Arbitrary text (biased towards scenario-like TOML) never panics the
+    /// reader: a scenario or a typed error, on one line without control
+    /// characters.
+    #[test]
+    fn the_scenario_reader_never_panics(
+        pieces in proptest::collection::vec(proptest::prop_oneof![
+            proptest::strategy::Just("name = \"s\"\n".to_string()),
+            proptest::strategy::Just("[simulation]\n".to_string()),
+            proptest::strategy::Just("[[uavs]]\n".to_string()),
+            proptest::strategy::Just("[[obstacles]]\n".to_string()),
+            proptest::strategy::Just("x = 1e308\n".to_string()),
+            proptest::strategy::Just("t_max = -1\n".to_string()),
+            proptest::strategy::Just("ts = nan\n".to_string()),
+            proptest::strategy::Just("radius = inf\n".to_string()),
+            proptest::strategy::Just("\u{0}\u{1b}[2J\"".to_string()),
+            "[ -~]{0,12}\n",
+            proptest::arbitrary::any::<String>(),
+        ], 0..12),
+    ) {
+        let text: String = pieces.concat();
+        if let Err(e) = Scenario::from_toml_str(&text) {
+            let message = e.to_string();
+            proptest::prop_assert!(!message.chars().any(char::is_control), "{:?}", message);
         }
     }
 }
