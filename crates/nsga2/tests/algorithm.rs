@@ -412,7 +412,7 @@ proptest! {
         let mut crowding = vec![0.0; n];
         for r in 0..=ranks.iter().copied().max().unwrap_or(0) {
             let front: Vec<usize> = (0..n).filter(|&i| ranks[i] == r).collect();
-            let d = crowding_distance(matrix, &front, CrowdingVariant::Paper);
+            let d = crowding_distance(matrix, &front, CrowdingVariant::Paper).unwrap();
             for (&i, &c) in front.iter().zip(&d) {
                 crowding[i] = c;
             }

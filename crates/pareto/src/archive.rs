@@ -1,7 +1,7 @@
 //! A non-dominated archive (external archive `A` of the MPIO variants, spec §3.4).
 
 use crate::crowding::{CrowdingVariant, CrowdingWorkspace};
-use crate::dominance::{compare, Dominance};
+use crate::dominance::{compare_rows, Dominance};
 use crate::error::ParetoError;
 use crate::front_index::{Evicted, FrontIndex, Placement};
 use crate::matrix::ObjectiveMatrix;
@@ -15,6 +15,11 @@ pub enum Insertion {
     Dominated,
     /// Rejected: a member has exactly the same objective vector and violation.
     Duplicate,
+    /// Rejected without being compared: the candidate does not fit the
+    /// archive (wrong lengths, a non-finite objective, or a violation that is
+    /// not finite and `>= 0`). The archive is unchanged;
+    /// [`Archive::try_insert`] returns the reason as a [`ParetoError`].
+    Invalid,
 }
 
 /// Non-dominated archive under Deb's constrained domination: it holds the
@@ -139,18 +144,92 @@ impl Archive {
     }
 
     /// Decision vector of member `i`.
+    ///
+    /// # Panics
+    /// If `i >= self.len()`, like slice indexing; [`Self::try_decision`]
+    /// returns an error instead.
     pub fn decision(&self, i: usize) -> &[f64] {
+        // Checked here too: with zero decision variables the slice below
+        // would be empty, not out of bounds.
+        if let Err(e) = self.check_member(i) {
+            panic!("{e}");
+        }
         &self.decisions[i * self.dimension..(i + 1) * self.dimension]
     }
 
     /// Objective vector of member `i`.
+    ///
+    /// # Panics
+    /// If `i >= self.len()`, like slice indexing; [`Self::try_objectives`]
+    /// returns an error instead.
     pub fn objectives(&self, i: usize) -> &[f64] {
+        if let Err(e) = self.check_member(i) {
+            panic!("{e}");
+        }
+        self.member_objectives(i)
+    }
+
+    /// Objective vector of member `i < self.len()` (the scans' accessor).
+    #[inline]
+    fn member_objectives(&self, i: usize) -> &[f64] {
         &self.objective_values[i * self.objectives..(i + 1) * self.objectives]
     }
 
     /// Violation of member `i`.
+    ///
+    /// # Panics
+    /// If `i >= self.len()`, like slice indexing; [`Self::try_violation`]
+    /// returns an error instead.
     pub fn violation(&self, i: usize) -> f64 {
         self.violations[i]
+    }
+
+    /// Decision vector of member `i`, checked.
+    ///
+    /// ```
+    /// use loft_pareto::{Archive, ParetoError};
+    /// let mut a = Archive::new(1, 2);
+    /// a.insert(&[0.5], &[1.0, 2.0], 0.0);
+    /// assert_eq!(a.try_decision(0)?, &[0.5]);
+    /// assert_eq!(a.try_decision(1), Err(ParetoError::IndexOutOfRange { what: "member", index: 1, len: 1 }));
+    /// # Ok::<(), ParetoError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`ParetoError::IndexOutOfRange`] (`"member"`) if `i >= self.len()`.
+    pub fn try_decision(&self, i: usize) -> Result<&[f64], ParetoError> {
+        self.check_member(i)?;
+        Ok(self.decision(i))
+    }
+
+    /// Objective vector of member `i`, checked.
+    ///
+    /// # Errors
+    /// [`ParetoError::IndexOutOfRange`] (`"member"`) if `i >= self.len()`.
+    pub fn try_objectives(&self, i: usize) -> Result<&[f64], ParetoError> {
+        self.check_member(i)?;
+        Ok(self.objectives(i))
+    }
+
+    /// Violation of member `i`, checked.
+    ///
+    /// # Errors
+    /// [`ParetoError::IndexOutOfRange`] (`"member"`) if `i >= self.len()`.
+    pub fn try_violation(&self, i: usize) -> Result<f64, ParetoError> {
+        self.check_member(i)?;
+        Ok(self.violation(i))
+    }
+
+    fn check_member(&self, i: usize) -> Result<(), ParetoError> {
+        if i < self.len() {
+            Ok(())
+        } else {
+            Err(ParetoError::IndexOutOfRange {
+                what: "member",
+                index: i,
+                len: self.len(),
+            })
+        }
     }
 
     /// All objective vectors, row-major.
@@ -168,21 +247,37 @@ impl Archive {
         &self.violations
     }
 
-    /// Offers a candidate. Objective values must be finite and the violation
-    /// finite and `>= 0`, and the lengths must match the archive's shape
-    /// (debug-asserted; callers get them from an evaluator). Use
-    /// [`Self::try_insert`] for unchecked input.
+    /// Offers a candidate: `x` of [`Self::dimension`] values, `f` of
+    /// [`Self::objective_count`] finite values, and a violation that is
+    /// finite and `>= 0`.
+    ///
+    /// A candidate that does not fit (wrong lengths, a NaN or infinite
+    /// objective, a NaN, negative or infinite violation) is checked for in
+    /// every build and returns [`Insertion::Invalid`] without touching the
+    /// archive: no member is evicted or compared with it.
+    /// [`Self::try_insert`] returns the reason as an error instead.
+    ///
+    /// ```
+    /// use loft_pareto::{Archive, Insertion};
+    /// let mut a = Archive::new(1, 2);
+    /// assert_eq!(a.insert(&[0.1], &[1.0, 1.0], 0.0), Insertion::Added);
+    /// assert_eq!(a.insert(&[0.2], &[f64::NAN, 0.0], 0.0), Insertion::Invalid);
+    /// assert_eq!(a.insert(&[0.3, 0.4], &[0.0, 0.0], 0.0), Insertion::Invalid);
+    /// assert_eq!((a.len(), a.decision(0)), (1, &[0.1][..]));
+    /// ```
     pub fn insert(&mut self, x: &[f64], f: &[f64], violation: f64) -> Insertion {
-        debug_assert_eq!(x.len(), self.dimension);
-        debug_assert_eq!(f.len(), self.objectives);
-        debug_assert!(violation.is_finite() && violation >= 0.0);
-        debug_assert!(f.iter().all(|v| v.is_finite()));
         // The usual case first, with as little as possible before the
         // search (rejections are the majority): two objectives, a feasible
-        // candidate, feasible members, so the sorted index decides.
+        // candidate, feasible members, so the sorted index decides. Its
+        // checks are the ones the match does not already make.
         let outcome = match (f, self.violations.first()) {
             (&[c1, c2], Some(&member_violation))
-                if self.objectives == 2 && member_violation == 0.0 && violation == 0.0 =>
+                if self.objectives == 2
+                    && member_violation == 0.0
+                    && violation == 0.0
+                    && x.len() == self.dimension
+                    && c1.is_finite()
+                    && c2.is_finite() =>
             {
                 match self.front.place(c1, c2) {
                     Placement::Dominated => return Insertion::Dominated,
@@ -192,10 +287,50 @@ impl Archive {
                     }
                 }
             }
-            _ => self.insert_by_class(x, f, violation),
+            _ => {
+                if self.check_candidate(x, f, violation).is_err() {
+                    return Insertion::Invalid;
+                }
+                self.insert_by_class(x, f, violation)
+            }
         };
         debug_assert!(self.front_is_consistent());
         outcome
+    }
+
+    /// Whether a candidate fits the archive.
+    ///
+    /// # Errors
+    /// As [`Self::try_insert`].
+    fn check_candidate(&self, x: &[f64], f: &[f64], violation: f64) -> Result<(), ParetoError> {
+        if x.len() != self.dimension {
+            return Err(ParetoError::LengthMismatch {
+                what: "decision",
+                got: x.len(),
+                expected: self.dimension,
+            });
+        }
+        if f.len() != self.objectives {
+            return Err(ParetoError::LengthMismatch {
+                what: "objectives",
+                got: f.len(),
+                expected: self.objectives,
+            });
+        }
+        if let Some(column) = f.iter().position(|v| !v.is_finite()) {
+            return Err(ParetoError::NonFinite {
+                row: 0,
+                column,
+                value: f[column],
+            });
+        }
+        if !(violation.is_finite() && violation >= 0.0) {
+            return Err(ParetoError::BadViolation {
+                index: 0,
+                value: violation,
+            });
+        }
+        Ok(())
     }
 
     /// [`Self::insert`] in every case but the indexed one (two objectives, a
@@ -227,7 +362,7 @@ impl Archive {
                     return self.start(x, f, violation);
                 }
                 // Same violation: nobody dominates; only duplicates are rejected.
-                if (0..self.len()).any(|i| self.objectives(i) == f) {
+                if (0..self.len()).any(|i| self.member_objectives(i) == f) {
                     return Insertion::Duplicate;
                 }
                 self.push(x, f, violation)
@@ -287,7 +422,7 @@ impl Archive {
         // or equal a candidate that dominates member `i`.
         let mut first_evicted = None;
         for i in 0..self.len() {
-            match compare(self.objectives(i), f) {
+            match compare_rows(self.member_objectives(i), f) {
                 Dominance::Dominates => return Insertion::Dominated,
                 Dominance::Equal => return Insertion::Duplicate,
                 Dominance::Dominated => {
@@ -322,7 +457,8 @@ impl Archive {
         }
     }
 
-    /// [`Self::insert`] with the input checked.
+    /// [`Self::insert`] with the reason for an invalid candidate: never
+    /// [`Insertion::Invalid`].
     ///
     /// # Errors
     /// [`ParetoError::LengthMismatch`] (`"decision"` or `"objectives"`),
@@ -342,27 +478,7 @@ impl Archive {
         f: &[f64],
         violation: f64,
     ) -> Result<Insertion, ParetoError> {
-        if x.len() != self.dimension {
-            return Err(ParetoError::LengthMismatch {
-                what: "decision",
-                got: x.len(),
-                expected: self.dimension,
-            });
-        }
-        if f.len() != self.objectives {
-            return Err(ParetoError::LengthMismatch {
-                what: "objectives",
-                got: f.len(),
-                expected: self.objectives,
-            });
-        }
-        ObjectiveMatrix::new(f, self.objectives.max(1))?;
-        if !(violation.is_finite() && violation >= 0.0) {
-            return Err(ParetoError::BadViolation {
-                index: 0,
-                value: violation,
-            });
-        }
+        self.check_candidate(x, f, violation)?;
         Ok(self.insert(x, f, violation))
     }
 
@@ -443,8 +559,9 @@ impl Archive {
     fn evict_dominated_from(&mut self, first: usize, f: &[f64]) {
         let (d, m) = (self.dimension, self.objectives);
         let len = self.len();
-        let evicted =
-            |archive: &Self, i: usize| compare(archive.objectives(i), f) == Dominance::Dominated;
+        let evicted = |archive: &Self, i: usize| {
+            compare_rows(archive.member_objectives(i), f) == Dominance::Dominated
+        };
         let mut kept = first;
         let mut i = first + 1;
         while i < len {
@@ -482,7 +599,8 @@ impl Archive {
         let matrix = match ObjectiveMatrix::new(&self.objective_values, self.objectives.max(1)) {
             Ok(m) => m,
             Err(_) => {
-                // Non-finite values violate the documented precondition; drop the newest.
+                // Unreachable: members are checked finite on insertion. Drop
+                // the newest rather than panic.
                 self.remove(self.len() - 1);
                 return;
             }

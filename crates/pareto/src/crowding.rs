@@ -1,5 +1,6 @@
 //! Crowding distance (Deb et al. 2002, §III-B; spec §5.3, \[A11\]).
 
+use crate::error::ParetoError;
 use crate::fronts::Fronts;
 use crate::keys::{insertion_sort, key, sort_pairs, value, SortBuffers};
 
@@ -32,32 +33,46 @@ pub enum CrowdingVariant {
 /// point index, so of several identical points one may be an extreme (`+∞`)
 /// while the others get the (possibly zero) gap to their neighbours. The
 /// result is deterministic and the same for any order of `front`. `-0.0` and
-/// `0.0` are the same value (ties by index, as in dominance).
+/// `0.0` are the same value (ties by index, as in dominance). A range wider
+/// than `f64::MAX` (values of opposite signs near `±f64::MAX`) is measured in
+/// halves, so every distance is `+∞` or a finite number `>= 0`, never NaN.
 ///
 /// Cost: one sort per objective (radix sort on order-preserving integer keys
 /// above 512 points), O(M L) otherwise. Inner loops should reuse buffers with
 /// [`ParetoSorter::front_crowding_into`](crate::ParetoSorter::front_crowding_into).
 ///
 /// ```
-/// use loft_pareto::{crowding_distance, CrowdingVariant, ObjectiveMatrix};
+/// use loft_pareto::{crowding_distance, CrowdingVariant, ObjectiveMatrix, ParetoError};
 /// let data = [0.0, 1.0,  0.2, 0.7,  0.5, 0.4,  0.6, 0.35,  1.0, 0.0];
 /// let m = ObjectiveMatrix::new(&data, 2)?;
-/// let d = crowding_distance(m, &[0, 1, 2, 3, 4], CrowdingVariant::Paper);
+/// let d = crowding_distance(m, &[0, 1, 2, 3, 4], CrowdingVariant::Paper)?;
 /// assert!(d[0].is_infinite() && d[4].is_infinite());
 /// assert!((d[1] - 1.1).abs() < 1e-12 && (d[2] - 0.75).abs() < 1e-12 && (d[3] - 0.9).abs() < 1e-12);
+/// // Point 5 does not exist: an error naming the index and the number of points.
+/// assert_eq!(
+///     crowding_distance(m, &[0, 5], CrowdingVariant::Paper),
+///     Err(ParetoError::IndexOutOfRange { what: "point", index: 5, len: 5 })
+/// );
 /// # Ok::<(), loft_pareto::ParetoError>(())
 /// ```
+///
+/// # Errors
+/// [`ParetoError::IndexOutOfRange`] if an index of `front` is not below
+/// `objectives.len()` (the largest such index is named).
 pub fn crowding_distance(
     objectives: ObjectiveMatrix<'_>,
     front: &[usize],
     variant: CrowdingVariant,
-) -> Vec<f64> {
+) -> Result<Vec<f64>, ParetoError> {
+    check_points(front, objectives.len())?;
     let mut distance = vec![0.0; front.len()];
     CrowdingWorkspace::default().front_into(objectives, front, variant, &mut distance);
-    distance
+    Ok(distance)
 }
 
-/// Crowding distance of every point, computed front by front.
+/// Crowding distance of every point, computed front by front; `fronts` must
+/// come from sorting the same points (as [`try_crowding_distances`], which
+/// returns an error instead of panicking).
 ///
 /// ```
 /// use loft_pareto::{crowding_distances, non_dominated_sort, CrowdingVariant, ObjectiveMatrix, SortAlgorithm};
@@ -69,14 +84,84 @@ pub fn crowding_distance(
 /// assert!(d[0].is_infinite() && d[2].is_infinite() && d[3].is_infinite());
 /// # Ok::<(), loft_pareto::ParetoError>(())
 /// ```
+///
+/// # Panics
+/// If `fronts` does not partition exactly the points of `objectives`
+/// (`fronts.points() != objectives.len()`), with the message of
+/// [`ParetoError::LengthMismatch`]. Use [`try_crowding_distances`] for
+/// fronts of unknown origin.
 pub fn crowding_distances(
     objectives: ObjectiveMatrix<'_>,
     fronts: &Fronts,
     variant: CrowdingVariant,
 ) -> Vec<f64> {
+    match try_crowding_distances(objectives, fronts, variant) {
+        Ok(all) => all,
+        Err(e) => panic!("crowding_distances: {e}"),
+    }
+}
+
+/// [`crowding_distances`] returning an error for fronts of another point set.
+///
+/// ```
+/// use loft_pareto::{try_crowding_distances, CrowdingVariant, Fronts, ObjectiveMatrix, ParetoError};
+/// let data = [0.0, 1.0,  1.0, 0.0];
+/// let view = ObjectiveMatrix::new(&data, 2)?;
+/// let three_points = Fronts::from_ranks(vec![0, 0, 1])?;
+/// assert_eq!(
+///     try_crowding_distances(view, &three_points, CrowdingVariant::Paper),
+///     Err(ParetoError::LengthMismatch { what: "fronts (points)", got: 3, expected: 2 })
+/// );
+/// # Ok::<(), loft_pareto::ParetoError>(())
+/// ```
+///
+/// # Errors
+/// [`ParetoError::LengthMismatch`] (`"fronts (points)"`) if
+/// `fronts.points() != objectives.len()`.
+pub fn try_crowding_distances(
+    objectives: ObjectiveMatrix<'_>,
+    fronts: &Fronts,
+    variant: CrowdingVariant,
+) -> Result<Vec<f64>, ParetoError> {
+    check_fronts(fronts, objectives.len())?;
     let mut all = Vec::new();
     CrowdingWorkspace::default().all_into(objectives, fronts, variant, &mut all);
-    all
+    Ok(all)
+}
+
+/// Checks that every index of `points` is below `len`.
+///
+/// # Errors
+/// [`ParetoError::IndexOutOfRange`] naming the largest index.
+#[inline]
+pub(crate) fn check_points(points: &[usize], len: usize) -> Result<(), ParetoError> {
+    // One pass that vectorises; the ordinary case has nothing more to do.
+    match points.iter().copied().max() {
+        Some(index) if index >= len => Err(ParetoError::IndexOutOfRange {
+            what: "point",
+            index,
+            len,
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// Checks that `fronts` partitions `0..points` (its fronts always partition
+/// `0..fronts.points()`, so comparing the counts suffices).
+///
+/// # Errors
+/// [`ParetoError::LengthMismatch`] (`"fronts (points)"`).
+#[inline]
+pub(crate) fn check_fronts(fronts: &Fronts, points: usize) -> Result<(), ParetoError> {
+    if fronts.points() == points {
+        Ok(())
+    } else {
+        Err(ParetoError::LengthMismatch {
+            what: "fronts (points)",
+            got: fronts.points(),
+            expected: points,
+        })
+    }
 }
 
 /// Reusable buffers for crowding distances.
@@ -164,29 +249,28 @@ impl CrowdingWorkspace {
                 sort_pairs(pairs, &mut self.buffers.radix);
             }
             let pairs = &self.buffers.pairs;
-            let min = value(pairs[0].0);
-            let range = value(pairs[l - 1].0) - min;
-            match variant {
-                CrowdingVariant::Paper => {
-                    acc[pairs[0].1] = f64::INFINITY;
-                    acc[pairs[l - 1].1] = f64::INFINITY;
-                    if range > 0.0 {
-                        for w in pairs.windows(3) {
-                            acc[w[1].1] += (value(w[2].0) - value(w[0].0)) / range;
-                        }
-                    }
+            let (min, max) = (value(pairs[0].0), value(pairs[l - 1].0));
+            let range = max - min;
+            acc[pairs[0].1] = f64::INFINITY;
+            if variant == CrowdingVariant::Paper {
+                acc[pairs[l - 1].1] = f64::INFINITY;
+            }
+            // Paper: every interior point adds its gap; DebC: those not at
+            // +inf. Values of opposite signs near ±MAX overflow the range
+            // (and gaps): then both are taken in halves, which is exact but
+            // for subnormal values (whose gaps over such a range are 0
+            // anyway), with the same quotients.
+            let halves = max * 0.5 - min * 0.5;
+            match (variant, range.is_finite()) {
+                (CrowdingVariant::Paper, true) if range > 0.0 => {
+                    add_gaps::<false, false>(pairs, acc, range);
                 }
-                CrowdingVariant::DebC => {
-                    acc[pairs[0].1] = f64::INFINITY;
-                    if range > 0.0 {
-                        for w in pairs.windows(3) {
-                            let d = &mut acc[w[1].1];
-                            if *d != f64::INFINITY {
-                                *d += (value(w[2].0) - value(w[0].0)) / range;
-                            }
-                        }
-                    }
+                (CrowdingVariant::DebC, true) if range > 0.0 => {
+                    add_gaps::<true, false>(pairs, acc, range);
                 }
+                (CrowdingVariant::Paper, false) => add_gaps::<false, true>(pairs, acc, halves),
+                (CrowdingVariant::DebC, false) => add_gaps::<true, true>(pairs, acc, halves),
+                _ => {}
             }
         }
         if variant == CrowdingVariant::DebC {
@@ -223,5 +307,23 @@ impl CrowdingWorkspace {
             }
         }
         self.front_distance = front_distance;
+    }
+}
+
+/// Adds `(next - previous) / range` to the distance of every interior point
+/// of `pairs` (sorted `(key, position)` pairs), skipping distances at `+inf`
+/// if `SKIP_INFINITE` (Deb's C code), with the values halved if `HALVES`.
+#[inline(always)]
+fn add_gaps<const SKIP_INFINITE: bool, const HALVES: bool>(
+    pairs: &[(u64, usize)],
+    acc: &mut [f64],
+    range: f64,
+) {
+    let f = |v: f64| if HALVES { v * 0.5 } else { v };
+    for w in pairs.windows(3) {
+        let d = &mut acc[w[1].1];
+        if !SKIP_INFINITE || *d != f64::INFINITY {
+            *d += (f(value(w[2].0)) - f(value(w[0].0))) / range;
+        }
     }
 }

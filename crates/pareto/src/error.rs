@@ -54,6 +54,17 @@ pub enum ParetoError {
         /// The most the algorithm handles.
         max: usize,
     },
+    /// An index beyond the end of what it indexes (e.g. a front listing a
+    /// point the objective matrix does not have).
+    #[error("{what} index {index} is out of range: the length is {len}")]
+    IndexOutOfRange {
+        /// What the index points into (e.g. `"point"`, `"front"`, `"member"`).
+        what: &'static str,
+        /// The index given.
+        index: usize,
+        /// The length indexed (valid indices are `0..len`).
+        len: usize,
+    },
     /// A vector of the wrong length (e.g. a candidate offered to an [`Archive`](crate::Archive)).
     #[error("{what} has {got} values, expected {expected}")]
     LengthMismatch {

@@ -1,5 +1,7 @@
 //! The result of a non-dominated sort.
 
+use crate::error::ParetoError;
+
 /// Fronts of a sorted point set: the front index of every point (0 = the
 /// non-dominated front, the paper's `S1`) and each front as an ascending list
 /// of point indices. The fronts partition `0..n`.
@@ -11,10 +13,11 @@
 ///
 /// ```
 /// use loft_pareto::Fronts;
-/// let f = Fronts::from_ranks(vec![1, 0, 0, 2]);
+/// let f = Fronts::from_ranks(vec![1, 0, 0, 2])?;
 /// assert_eq!(f.fronts(), &[vec![1, 2], vec![0], vec![3]]);
 /// assert_eq!((f.len(), f.points(), f.first()), (3, 4, &[1, 2][..]));
 /// assert_eq!(f.front(2), &[3]);
+/// # Ok::<(), loft_pareto::ParetoError>(())
 /// ```
 #[derive(Default)]
 pub struct Fronts {
@@ -27,16 +30,43 @@ pub struct Fronts {
 impl Fronts {
     /// Fronts from a front index per point. Every index below the largest
     /// should be used; an unused one gives an empty front at that position
-    /// (the sorting functions never produce one).
-    pub fn from_ranks(rank: Vec<usize>) -> Self {
-        let count = rank.iter().map(|&r| r + 1).max().unwrap_or(0);
+    /// (the sorting functions never produce one). Front indices must be
+    /// below the number of points (`n` points fill at most `n` fronts), so
+    /// the fronts take O(n) memory whatever the ranks.
+    ///
+    /// ```
+    /// use loft_pareto::{Fronts, ParetoError};
+    /// assert_eq!(Fronts::from_ranks(vec![0, 2, 2])?.fronts(), &[vec![0], vec![], vec![1, 2]]);
+    /// assert_eq!(
+    ///     Fronts::from_ranks(vec![0, usize::MAX]).unwrap_err(),
+    ///     ParetoError::IndexOutOfRange { what: "front", index: usize::MAX, len: 2 }
+    /// );
+    /// # Ok::<(), ParetoError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`ParetoError::IndexOutOfRange`] (`"front"`, naming the largest rank)
+    /// if a rank is not below `rank.len()`.
+    pub fn from_ranks(rank: Vec<usize>) -> Result<Self, ParetoError> {
+        let n = rank.len();
+        let count = match rank.iter().copied().max() {
+            None => 0,
+            Some(largest) if largest < n => largest + 1,
+            Some(largest) => {
+                return Err(ParetoError::IndexOutOfRange {
+                    what: "front",
+                    index: largest,
+                    len: n,
+                })
+            }
+        };
         let mut fronts = Self {
             rank,
             fronts: Vec::new(),
             spare: Vec::new(),
         };
         fronts.rebuild_fronts(count);
-        fronts
+        Ok(fronts)
     }
 
     /// Mutable access to the rank vector, to be followed by [`Self::rebuild_fronts`].
@@ -121,9 +151,28 @@ impl Fronts {
         &self.fronts
     }
 
-    /// Front `k` (0-based). Panics if `k >= self.len()`, like slice indexing.
+    /// Front `k` (0-based).
+    ///
+    /// # Panics
+    /// If `k >= self.len()`, like slice indexing; [`Self::try_front`]
+    /// returns an error instead.
     pub fn front(&self, k: usize) -> &[usize] {
         &self.fronts[k]
+    }
+
+    /// Front `k` (0-based), checked.
+    ///
+    /// # Errors
+    /// [`ParetoError::IndexOutOfRange`] (`"front"`) if `k >= self.len()`.
+    pub fn try_front(&self, k: usize) -> Result<&[usize], ParetoError> {
+        self.fronts
+            .get(k)
+            .map(Vec::as_slice)
+            .ok_or(ParetoError::IndexOutOfRange {
+                what: "front",
+                index: k,
+                len: self.fronts.len(),
+            })
     }
 
     /// The first front (empty for an empty input).

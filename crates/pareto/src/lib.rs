@@ -57,6 +57,35 @@
 //! `-0.0` and `0.0` are one key, so they agree with dominance exactly.
 //! Violations must be finite and `>= 0` ([`ParetoError::BadViolation`]).
 //!
+//! The dominance functions on bare slices ([`dominates`], [`compare`],
+//! [`constrained_dominates`], [`constrained_compare`]) cannot reject their
+//! input, so they define an answer for every input, in release builds as in
+//! debug builds:
+//!
+//! * a vector with a **NaN** objective never dominates and is never
+//!   dominated, not even by or of itself (`dominates` is `false` both ways,
+//!   `compare` is [`Dominance::Incomparable`]): NaN is "unknown";
+//! * **infinities** are ordinary values (`-inf < x < +inf`), `-0.0 == 0.0`;
+//! * vectors of **different lengths** are not comparable (`false`,
+//!   [`Dominance::Incomparable`]), never compared on a common prefix;
+//! * a **violation** that is NaN, negative or infinite makes its point
+//!   incomparable (it never dominates and is never dominated).
+//!
+//! This costs one length comparison per call and no extra comparison per
+//! objective; the sorts work on validated matrices with unchecked internal
+//! versions. An [`Archive`] rejects such candidates
+//! ([`Archive::try_insert`] says why; [`Archive::insert`] returns
+//! [`Insertion::Invalid`] and changes nothing).
+//!
+//! ## Indices
+//! Functions taking point indices ([`crowding_distance`], a [`Fronts`] for
+//! [`try_crowding_distances`], [`ParetoSorter::front_crowding_into`]) check
+//! them once per call: an index beyond the matrix is a
+//! [`ParetoError::IndexOutOfRange`] naming the index and the length. The
+//! accessors named like slice indexing ([`ObjectiveMatrix::row`],
+//! [`Fronts::front`], [`Archive::objectives`], ...) panic like slice
+//! indexing; each has a `try_` twin returning that error.
+//!
 //! ```
 //! use loft_pareto::{ObjectiveMatrix, non_dominated_sort, SortAlgorithm};
 //! let points = [0.0, 1.0,   1.0, 0.0,   1.0, 1.0,   2.0, 2.0];
@@ -83,7 +112,9 @@ mod sort;
 mod sorter;
 
 pub use archive::{Archive, Insertion};
-pub use crowding::{crowding_distance, crowding_distances, CrowdingVariant};
+pub use crowding::{
+    crowding_distance, crowding_distances, try_crowding_distances, CrowdingVariant,
+};
 pub use dominance::{compare, constrained_compare, constrained_dominates, dominates, Dominance};
 pub use error::ParetoError;
 pub use fronts::Fronts;

@@ -67,15 +67,69 @@ impl<'a> ObjectiveMatrix<'a> {
     }
 
     /// Point `i`.
+    ///
+    /// # Panics
+    /// If `i >= self.len()`, like slice indexing; [`Self::try_row`] returns
+    /// an error instead.
     #[inline]
     pub fn row(&self, i: usize) -> &'a [f64] {
         &self.data[i * self.objectives..(i + 1) * self.objectives]
     }
 
+    /// Point `i`, checked.
+    ///
+    /// ```
+    /// use loft_pareto::{ObjectiveMatrix, ParetoError};
+    /// let v = ObjectiveMatrix::new(&[1.0, 2.0, 3.0, 4.0], 2)?;
+    /// assert_eq!(v.try_row(1)?, &[3.0, 4.0]);
+    /// assert_eq!(v.try_row(2), Err(ParetoError::IndexOutOfRange { what: "point", index: 2, len: 2 }));
+    /// # Ok::<(), ParetoError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`ParetoError::IndexOutOfRange`] (`"point"`) if `i >= self.len()`.
+    pub fn try_row(&self, i: usize) -> Result<&'a [f64], ParetoError> {
+        if i < self.len() {
+            Ok(self.row(i))
+        } else {
+            Err(ParetoError::IndexOutOfRange {
+                what: "point",
+                index: i,
+                len: self.len(),
+            })
+        }
+    }
+
     /// Objective `k` of point `i`.
+    ///
+    /// # Panics
+    /// If `i >= self.len()` or `k >= self.objectives()`; [`Self::try_get`]
+    /// returns an error instead. (Only the position `i * objectives + k` is
+    /// checked, by slice indexing.)
     #[inline]
     pub fn get(&self, i: usize, k: usize) -> f64 {
+        assert!(
+            k < self.objectives,
+            "objective index {k} out of range for {} objectives",
+            self.objectives
+        );
         self.data[i * self.objectives + k]
+    }
+
+    /// Objective `k` of point `i`, checked.
+    ///
+    /// # Errors
+    /// [`ParetoError::IndexOutOfRange`]: `"point"` if `i >= self.len()`,
+    /// `"objective"` if `k >= self.objectives()`.
+    pub fn try_get(&self, i: usize, k: usize) -> Result<f64, ParetoError> {
+        if k >= self.objectives {
+            return Err(ParetoError::IndexOutOfRange {
+                what: "objective",
+                index: k,
+                len: self.objectives,
+            });
+        }
+        Ok(self.try_row(i)?[k])
     }
 
     /// The underlying slice.

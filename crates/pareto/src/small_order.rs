@@ -370,10 +370,19 @@ impl OrderBuffers {
         // Objective 1: the sweep's order.
         acc[0] = f64::INFINITY;
         acc[l - 1] = f64::INFINITY;
+        // A range that overflows is taken in halves, as by the general
+        // crowding (`CrowdingWorkspace`), with the same operations.
         let range1 = s(l - 1).f1 - s(0).f1;
-        if range1 > 0.0 {
+        if range1.is_finite() {
+            if range1 > 0.0 {
+                for (j, a) in acc.iter_mut().enumerate().take(l - 1).skip(1) {
+                    *a += (s(j + 1).f1 - s(j - 1).f1) / range1;
+                }
+            }
+        } else {
+            let range1 = s(l - 1).f1 * 0.5 - s(0).f1 * 0.5;
             for (j, a) in acc.iter_mut().enumerate().take(l - 1).skip(1) {
-                *a += (s(j + 1).f1 - s(j - 1).f1) / range1;
+                *a += (s(j + 1).f1 * 0.5 - s(j - 1).f1 * 0.5) / range1;
             }
         }
         // Objective 2: groups of duplicates reversed, each ascending.
@@ -395,9 +404,17 @@ impl OrderBuffers {
         acc[by_second(0)] = f64::INFINITY;
         acc[by_second(l - 1)] = f64::INFINITY;
         let range2 = s(by_second(l - 1)).f2 - s(by_second(0)).f2;
-        if range2 > 0.0 {
+        if range2.is_finite() {
+            if range2 > 0.0 {
+                for j in 1..l - 1 {
+                    acc[by_second(j)] += (s(by_second(j + 1)).f2 - s(by_second(j - 1)).f2) / range2;
+                }
+            }
+        } else {
+            let range2 = s(by_second(l - 1)).f2 * 0.5 - s(by_second(0)).f2 * 0.5;
             for j in 1..l - 1 {
-                acc[by_second(j)] += (s(by_second(j + 1)).f2 - s(by_second(j - 1)).f2) / range2;
+                acc[by_second(j)] +=
+                    (s(by_second(j + 1)).f2 * 0.5 - s(by_second(j - 1)).f2 * 0.5) / range2;
             }
         }
         for j in 0..l {

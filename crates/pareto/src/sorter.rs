@@ -1,6 +1,6 @@
 //! A reusable workspace for sorting, crowding and ordering in optimizers' inner loops.
 
-use crate::crowding::{CrowdingVariant, CrowdingWorkspace};
+use crate::crowding::{check_fronts, check_points, CrowdingVariant, CrowdingWorkspace};
 use crate::error::ParetoError;
 use crate::fronts::Fronts;
 use crate::keys::{insertion_sort, key, lexicographic_order, sort_pairs, SortBuffers};
@@ -39,7 +39,7 @@ use crate::sort::{deb, ens, ndt, sweep2d, sweep3d, SortAlgorithm};
 ///     let view = ObjectiveMatrix::new(&objectives, 2)?;
 ///     sorter.sort_into(view, Some(&violations), &mut fronts)?;
 ///     assert_eq!(fronts.rank(), &[0, 0, 0, 1]);
-///     sorter.crowding_into(view, &fronts, CrowdingVariant::Paper, &mut crowding);
+///     sorter.crowding_into(view, &fronts, CrowdingVariant::Paper, &mut crowding)?;
 ///     assert_eq!(crowding[1], 2.0);
 ///     // Fronts, crowding and the total order of the Pareto sorting scheme in one call.
 ///     sorter.order_into(view, Some(&violations), &mut order)?;
@@ -239,30 +239,42 @@ impl ParetoSorter {
 
     /// Crowding distance of every point of `objectives`, front by front
     /// (`fronts` from sorting the same points), into `out` (resized to the
-    /// number of points). As [`crowding_distances`](crate::crowding_distances).
+    /// number of points). As [`try_crowding_distances`](crate::try_crowding_distances).
+    ///
+    /// # Errors
+    /// [`ParetoError::LengthMismatch`] if `fronts` has another number of
+    /// points than `objectives`; `out` is unchanged then.
     pub fn crowding_into(
         &mut self,
         objectives: ObjectiveMatrix<'_>,
         fronts: &Fronts,
         variant: CrowdingVariant,
         out: &mut Vec<f64>,
-    ) {
+    ) -> Result<(), ParetoError> {
+        check_fronts(fronts, objectives.len())?;
         self.crowding.all_into(objectives, fronts, variant, out);
+        Ok(())
     }
 
     /// Crowding distance of the points `front` (indices into `objectives`),
     /// in the order of `front`, into `out` (resized to `front.len()`).
     /// As [`crowding_distance`](crate::crowding_distance).
+    ///
+    /// # Errors
+    /// [`ParetoError::IndexOutOfRange`] if an index of `front` is not below
+    /// `objectives.len()`; `out` is unchanged then.
     pub fn front_crowding_into(
         &mut self,
         objectives: ObjectiveMatrix<'_>,
         front: &[usize],
         variant: CrowdingVariant,
         out: &mut Vec<f64>,
-    ) {
+    ) -> Result<(), ParetoError> {
+        check_points(front, objectives.len())?;
         out.clear();
         out.resize(front.len(), 0.0);
         self.crowding.front_into(objectives, front, variant, out);
+        Ok(())
     }
 
     /// The Pareto sorting scheme (spec §3.2) into `out`, reusing its vectors:

@@ -33,20 +33,20 @@ fn spec_test_vector() {
     // algorithms.md §10: front {(0,1),(0.2,0.7),(0.5,0.4),(0.6,0.35),(1,0)} -> [inf, 1.1, 0.75, 0.9, inf].
     let data = [0.0, 1.0, 0.2, 0.7, 0.5, 0.4, 0.6, 0.35, 1.0, 0.0];
     let view = ObjectiveMatrix::new(&data, 2).unwrap();
-    let d = crowding_distance(view, &[0, 1, 2, 3, 4], CrowdingVariant::Paper);
+    let d = crowding_distance(view, &[0, 1, 2, 3, 4], CrowdingVariant::Paper).unwrap();
     assert_eq!(d[0], f64::INFINITY);
     assert_eq!(d[4], f64::INFINITY);
     for (got, want) in d[1..4].iter().zip([1.1, 0.75, 0.9]) {
         assert!((got - want).abs() < 1e-12, "{d:?}");
     }
     // Any order of the front gives the same distances per point.
-    let d2 = crowding_distance(view, &[3, 0, 4, 2, 1], CrowdingVariant::Paper);
+    let d2 = crowding_distance(view, &[3, 0, 4, 2, 1], CrowdingVariant::Paper).unwrap();
     assert_eq!(
         [d2[1], d2[4], d2[3], d2[0], d2[2]],
         [d[0], d[1], d[2], d[3], d[4]]
     );
     // Deb's C variant: for M = 2 with distinct values the same infinities, finite values halved.
-    let c = crowding_distance(view, &[0, 1, 2, 3, 4], CrowdingVariant::DebC);
+    let c = crowding_distance(view, &[0, 1, 2, 3, 4], CrowdingVariant::DebC).unwrap();
     assert!(c[0].is_infinite() && c[4].is_infinite());
     for (got, want) in c[1..4].iter().zip([0.55, 0.375, 0.45]) {
         assert!((got - want).abs() < 1e-12, "{c:?}");
@@ -63,8 +63,8 @@ fn deb_c_differs_for_three_objectives() {
         0.0, 1.0, 0.5, 1.0, 0.0, 0.0, 0.5, 0.5, 1.0, 0.25, 0.75, 0.25,
     ];
     let view = ObjectiveMatrix::new(&data, 3).unwrap();
-    let paper = crowding_distance(view, &[0, 1, 2, 3], CrowdingVariant::Paper);
-    let deb = crowding_distance(view, &[0, 1, 2, 3], CrowdingVariant::DebC);
+    let paper = crowding_distance(view, &[0, 1, 2, 3], CrowdingVariant::Paper).unwrap();
+    let deb = crowding_distance(view, &[0, 1, 2, 3], CrowdingVariant::DebC).unwrap();
     assert_eq!(
         paper,
         vec![f64::INFINITY, f64::INFINITY, f64::INFINITY, 1.5]
@@ -77,9 +77,12 @@ fn small_fronts_are_infinite() {
     let data = [0.0, 1.0, 1.0, 0.0];
     let view = ObjectiveMatrix::new(&data, 2).unwrap();
     for variant in [CrowdingVariant::Paper, CrowdingVariant::DebC] {
-        assert_eq!(crowding_distance(view, &[1], variant), vec![f64::INFINITY]);
         assert_eq!(
-            crowding_distance(view, &[1, 0], variant),
+            crowding_distance(view, &[1], variant).unwrap(),
+            vec![f64::INFINITY]
+        );
+        assert_eq!(
+            crowding_distance(view, &[1, 0], variant).unwrap(),
             vec![f64::INFINITY; 2]
         );
     }
@@ -97,7 +100,7 @@ fn large_front_uses_radix_path_and_matches_reference() {
                 } else {
                     CrowdingVariant::Paper
                 };
-                let got = crowding_distance(points.view(), &front, variant);
+                let got = crowding_distance(points.view(), &front, variant).unwrap();
                 assert!(
                     same(&got, &reference_crowding(&points, &front, deb_c)),
                     "m = {m}"
@@ -106,7 +109,7 @@ fn large_front_uses_radix_path_and_matches_reference() {
             // A shuffled front (not ascending) must give the same per-point values.
             let mut shuffled: Vec<usize> = front.iter().rev().copied().collect();
             shuffled.swap(0, 1500);
-            let got = crowding_distance(points.view(), &shuffled, CrowdingVariant::Paper);
+            let got = crowding_distance(points.view(), &shuffled, CrowdingVariant::Paper).unwrap();
             let reference = reference_crowding(&points, &front, false);
             for (pos, &i) in shuffled.iter().enumerate() {
                 assert_eq!(got[pos].to_bits(), reference[i].to_bits());
@@ -133,18 +136,18 @@ proptest! {
     #[test]
     fn matches_the_reference((points, front) in points_and_front()) {
         for (variant, deb_c) in [(CrowdingVariant::Paper, false), (CrowdingVariant::DebC, true)] {
-            let got = crowding_distance(points.view(), &front, variant);
+            let got = crowding_distance(points.view(), &front, variant).unwrap();
             let want = reference_crowding(&points, &front, deb_c);
             prop_assert!(same(&got, &want), "{:?} {:?} vs {:?}", variant, got, want);
             let mut reused = Vec::new();
-            ParetoSorter::new().front_crowding_into(points.view(), &front, variant, &mut reused);
+            ParetoSorter::new().front_crowding_into(points.view(), &front, variant, &mut reused).unwrap();
             prop_assert!(same(&reused, &got));
         }
     }
 
     #[test]
     fn extremes_are_infinite((points, front) in points_and_front()) {
-        let d = crowding_distance(points.view(), &front, CrowdingVariant::Paper);
+        let d = crowding_distance(points.view(), &front, CrowdingVariant::Paper).unwrap();
         prop_assert!(d.iter().all(|&x| x >= 0.0));
         for k in 0..points.m {
             let value = |pos: usize| points.row(front[pos])[k];
@@ -170,15 +173,15 @@ proptest! {
         factor in 0.01f64..100.0,
     ) {
         let k = objective.index(points.m);
-        let before = crowding_distance(points.view(), &front, CrowdingVariant::Paper);
+        let before = crowding_distance(points.view(), &front, CrowdingVariant::Paper).unwrap();
         // A power of two scales exactly: identical distances.
         let mut exact = points.clone();
         exact.data.iter_mut().skip(k).step_by(points.m).for_each(|v| *v *= 2f64.powi(power));
-        prop_assert!(same(&crowding_distance(exact.view(), &front, CrowdingVariant::Paper), &before));
+        prop_assert!(same(&crowding_distance(exact.view(), &front, CrowdingVariant::Paper).unwrap(), &before));
         // Any positive factor: equal up to rounding.
         let mut scaled = points.clone();
         scaled.data.iter_mut().skip(k).step_by(points.m).for_each(|v| *v *= factor);
-        let after = crowding_distance(scaled.view(), &front, CrowdingVariant::Paper);
+        let after = crowding_distance(scaled.view(), &front, CrowdingVariant::Paper).unwrap();
         prop_assert!(close(&after, &before), "{:?} vs {:?}", after, before);
     }
 
@@ -191,10 +194,10 @@ proptest! {
         // Integer grids shifted by integers: exact arithmetic, identical distances.
         let front = front_of_all(&points);
         let k = objective.index(points.m);
-        let before = crowding_distance(points.view(), &front, CrowdingVariant::Paper);
+        let before = crowding_distance(points.view(), &front, CrowdingVariant::Paper).unwrap();
         let mut moved = points.clone();
         moved.data.iter_mut().skip(k).step_by(points.m).for_each(|v| *v += f64::from(shift));
-        prop_assert!(same(&crowding_distance(moved.view(), &front, CrowdingVariant::Paper), &before));
+        prop_assert!(same(&crowding_distance(moved.view(), &front, CrowdingVariant::Paper).unwrap(), &before));
     }
 
     #[test]
@@ -203,7 +206,7 @@ proptest! {
         let fronts = non_dominated_sort(view, SortAlgorithm::Auto);
         let all = crowding_distances(view, &fronts, CrowdingVariant::Paper);
         let mut reused = Vec::new();
-        ParetoSorter::new().crowding_into(view, &fronts, CrowdingVariant::Paper, &mut reused);
+        ParetoSorter::new().crowding_into(view, &fronts, CrowdingVariant::Paper, &mut reused).unwrap();
         prop_assert!(same(&all, &reused));
         for front in fronts.fronts() {
             let d = reference_crowding(&points, front, false);
@@ -242,11 +245,11 @@ proptest! {
         ascending.sort_unstable();
         for (variant, deb_c) in [(CrowdingVariant::Paper, false), (CrowdingVariant::DebC, true)] {
             let want = reference_crowding(&points, &front, deb_c);
-            let got = crowding_distance(points.view(), &front, variant);
+            let got = crowding_distance(points.view(), &front, variant).unwrap();
             prop_assert!(same(&got, &want), "{:?} {:?} vs {:?}", variant, got, want);
             let want = reference_crowding(&points, &ascending, deb_c);
             let mut reused = Vec::new();
-            ParetoSorter::new().front_crowding_into(points.view(), &ascending, variant, &mut reused);
+            ParetoSorter::new().front_crowding_into(points.view(), &ascending, variant, &mut reused).unwrap();
             prop_assert!(same(&reused, &want));
         }
     }

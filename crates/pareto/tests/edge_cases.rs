@@ -24,7 +24,9 @@ fn empty_input() {
         }
         let o = pareto_order(view, None).unwrap();
         assert!(o.order.is_empty() && o.rank.is_empty() && o.crowding.is_empty());
-        assert!(crowding_distance(view, &[], CrowdingVariant::Paper).is_empty());
+        assert!(crowding_distance(view, &[], CrowdingVariant::Paper)
+            .unwrap()
+            .is_empty());
     }
 }
 
@@ -57,7 +59,7 @@ fn all_points_identical() {
         }
         // Zero range in every objective: the two extremes (by index) are +inf, the rest 0.
         let front: Vec<usize> = (0..700).collect();
-        let d = crowding_distance(view, &front, CrowdingVariant::Paper);
+        let d = crowding_distance(view, &front, CrowdingVariant::Paper).unwrap();
         assert!(d[0].is_infinite() && d[699].is_infinite());
         assert!(d[1..699].iter().all(|&x| x == 0.0));
         // Identical infeasible points with one violation: one front too.

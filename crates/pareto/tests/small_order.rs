@@ -5,7 +5,7 @@
 //! descending, index). Crowding is compared bit for bit. Inputs: up to 64
 //! points (the small path's limit) from small grids (ties, duplicates,
 //! `-0.0`), layered sets with any number of fronts, huge values (ranges that
-//! overflow to infinity), with and without violations; one sorter is reused
+//! overflow, taken in halves), with and without violations; one sorter is reused
 //! across inputs of different sizes.
 
 mod common;
@@ -33,7 +33,8 @@ fn key(x: f64) -> u64 {
 /// definition: per objective, the front sorted by (value, index) with
 /// `-0.0 == 0.0`; extremes `+inf`; interior points add the gap between their
 /// neighbours over the range (values taken as `x + 0.0`, as the integer keys
-/// of the general path give them back), objective after objective from 0.
+/// of the general path give them back), objective after objective from 0;
+/// a range that overflows is taken in halves.
 fn reference_crowding(points: &PointSet, front: &[usize]) -> Vec<f64> {
     let l = front.len();
     let mut d = vec![0.0; l];
@@ -47,9 +48,19 @@ fn reference_crowding(points: &PointSet, front: &[usize]) -> Vec<f64> {
         d[by_value[0]] = f64::INFINITY;
         d[by_value[l - 1]] = f64::INFINITY;
         let range = value(by_value[l - 1]) - value(by_value[0]);
-        if range > 0.0 {
+        if range.is_finite() {
+            if range > 0.0 {
+                for w in by_value.windows(3) {
+                    d[w[1]] += (value(w[2]) - value(w[0])) / range;
+                }
+            }
+        } else {
+            // A range beyond f64::MAX: gaps and range in halves (exact for
+            // such values), so the quotients are finite, never NaN.
+            let half = |r: usize| value(r) * 0.5;
+            let range = half(by_value[l - 1]) - half(by_value[0]);
             for w in by_value.windows(3) {
-                d[w[1]] += (value(w[2]) - value(w[0])) / range;
+                d[w[1]] += (half(w[2]) - half(w[0])) / range;
             }
         }
     }
@@ -166,8 +177,8 @@ prop_compose! {
 
 prop_compose! {
     /// Up to 64 points with some huge values: ranges that overflow to
-    /// infinity give NaN or zero distances, which must be ordered as the
-    /// general path orders them.
+    /// infinity, measured in halves by both paths (finite distances, never
+    /// NaN).
     fn huge_2d()(n in 0usize..=64)
         (data in prop::collection::vec(
             prop_oneof![

@@ -5,7 +5,7 @@
 //! so the property tests check the fast algorithms against an independent
 //! implementation.
 
-use crate::dominance::{compare, constrained_compare, Dominance};
+use crate::dominance::{compare_rows, constrained_compare_rows, Dominance};
 use crate::matrix::ObjectiveMatrix;
 
 /// Deb's fast non-dominated sort, plain or constrained (violations checked by
@@ -22,8 +22,10 @@ pub(crate) fn deb_fast_sort(
     for p in 0..n {
         for q in (p + 1)..n {
             let relation = match violations {
-                None => compare(objectives.row(p), objectives.row(q)),
-                Some(cv) => constrained_compare(objectives.row(p), cv[p], objectives.row(q), cv[q]),
+                None => compare_rows(objectives.row(p), objectives.row(q)),
+                Some(cv) => {
+                    constrained_compare_rows(objectives.row(p), cv[p], objectives.row(q), cv[q])
+                }
             };
             match relation {
                 Dominance::Dominates => {
