@@ -162,12 +162,16 @@ fn crowding(c: &mut Criterion) {
             let mut out = Vec::new();
             group.bench_function(BenchmarkId::new("reused", n), |b| {
                 b.iter(|| {
-                    sorter.front_crowding_into(view, &front, CrowdingVariant::Paper, &mut out).unwrap();
+                    sorter
+                        .front_crowding_into(view, &front, CrowdingVariant::Paper, &mut out)
+                        .unwrap();
                     black_box(out[0])
                 })
             });
             group.bench_function(BenchmarkId::new("crowding_distance", n), |b| {
-                b.iter(|| black_box(crowding_distance(view, &front, CrowdingVariant::Paper).unwrap()))
+                b.iter(|| {
+                    black_box(crowding_distance(view, &front, CrowdingVariant::Paper).unwrap())
+                })
             });
         }
         group.finish();
