@@ -1,7 +1,7 @@
 //! The additive epsilon indicator.
 
 use crate::distance::check_pair;
-use crate::error::Result;
+use crate::error::{IndicatorError, Result};
 
 /// Additive ε-indicator I_ε+(A, Z) = `max_{z∈Z} min_{a∈A} max_k (a_k − z_k)`:
 /// the smallest ε such that every `z` is weakly dominated by some `a − ε`
@@ -19,7 +19,10 @@ use crate::error::Result;
 ///
 /// # Errors
 /// Input errors as [`hypervolume`](crate::hypervolume);
-/// [`IndicatorError::EmptySet`](crate::IndicatorError::EmptySet) if `A` or `Z` is empty.
+/// [`IndicatorError::EmptySet`] if `A` or `Z` is empty;
+/// [`IndicatorError::NotRepresentable`] if the value is beyond `±f64::MAX`
+/// (coordinates of opposite signs near `±f64::MAX`). Differences of
+/// subnormal values are exact, so there is no underflow.
 pub fn additive_epsilon(
     approximation: &[f64],
     reference_front: &[f64],
@@ -49,5 +52,14 @@ pub fn additive_epsilon(
         }
         worst = worst.max(best);
     }
-    Ok(worst)
+    // Inputs are finite, so only a difference beyond ±f64::MAX is infinite;
+    // one that is not the answer is compared correctly as infinite, so the
+    // answer is infinite only if its true value is beyond f64::MAX.
+    if worst.is_finite() {
+        Ok(worst)
+    } else {
+        Err(IndicatorError::NotRepresentable {
+            indicator: "additive epsilon",
+        })
+    }
 }

@@ -85,6 +85,58 @@ pub enum IndicatorError {
         /// The value given.
         power: f64,
     },
+    /// The indicator's value is finite mathematically but beyond the range
+    /// of `f64`: its magnitude exceeds `f64::MAX` (about 1.8e308). Returned
+    /// instead of `inf`.
+    #[error("{indicator}: the value exceeds f64::MAX (about 1.8e308) and cannot be represented")]
+    NotRepresentable {
+        /// The indicator.
+        indicator: &'static str,
+    },
+    /// More points than the indicator's algorithms index.
+    #[error("{indicator} handles at most {max} points, got {points}")]
+    TooManyPoints {
+        /// The indicator.
+        indicator: &'static str,
+        /// The points given.
+        points: usize,
+        /// The most it handles.
+        max: usize,
+    },
+    /// The estimated work of an exact hypervolume exceeds the limit given to
+    /// [`hypervolume_limited`](crate::hypervolume_limited) (exact
+    /// hypervolume is exponential in the number of objectives; see
+    /// [`hypervolume_work`](crate::hypervolume_work)).
+    #[error(
+        "exact hypervolume of {points} points in {objectives} objectives: estimated work \
+         {work:.2e} exceeds the limit {limit:.2e}; use a Monte-Carlo estimate \
+         (hypervolume_monte_carlo), fewer points or fewer objectives"
+    )]
+    TooCostly {
+        /// Objectives (M).
+        objectives: usize,
+        /// Points that enter the computation (N: those strictly better than
+        /// the reference point in every objective).
+        points: usize,
+        /// The estimated work ([`hypervolume_work`](crate::hypervolume_work)).
+        work: f64,
+        /// The limit.
+        limit: f64,
+    },
+    /// A work limit that is NaN or not positive.
+    #[error("the work limit must be > 0 (+inf for none), got {limit}")]
+    InvalidWorkLimit {
+        /// The value given.
+        limit: f64,
+    },
+    /// A Monte-Carlo sample count of 0 or above the maximum.
+    #[error("the Monte-Carlo sample count must be between 1 and {max}, got {samples}")]
+    InvalidSamples {
+        /// The value given.
+        samples: u64,
+        /// The largest accepted.
+        max: u64,
+    },
 }
 
 /// `Result` with [`IndicatorError`].

@@ -2,6 +2,7 @@
 
 use crate::distance::check_pair;
 use crate::error::{IndicatorError, Result};
+use crate::wide::{wide_norm, Wide};
 
 /// Deb's spread Δ(A, Z) = `(d_f + d_l + Σ_i |d_i − d̄|) / (d_f + d_l + (N − 1) d̄)`
 /// for two objectives (Deb, Pratap, Agarwal & Meyarivan 2002, IEEE TEVC 6(2),
@@ -24,7 +25,8 @@ use crate::error::{IndicatorError, Result};
 /// [`IndicatorError::UnsupportedObjectives`] unless `objectives == 2`;
 /// [`IndicatorError::EmptySet`]; [`IndicatorError::TooFewPoints`] if `A` has
 /// fewer than 2 points. If every term is 0 (all of `A` on one extreme point
-/// of `Z`), Δ is 0.
+/// of `Z`), Δ is 0. Distances whose squares leave the normal range are
+/// scaled (Δ is a ratio of distances, so it is always representable).
 pub fn deb_spread(
     approximation: &[f64],
     reference_front: &[f64],
@@ -56,16 +58,56 @@ pub fn deb_spread(
         .chunks_exact(2)
         .max_by(|x, y| lexicographic(x, y))
         .unwrap_or(&[0.0, 0.0]);
-    let dist = |p: &[f64], q: &[f64]| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt();
-    let gaps: Vec<f64> = a.windows(2).map(|w| dist(w[0], w[1])).collect();
+    plain_spread(&a, z_first, z_last).map_or_else(|| robust_spread(&a, z_first, z_last), Ok)
+}
+
+/// Δ from `a` (sorted) and the extremes of `Z`, by the plain computation;
+/// `None` where a squared distance is not a normal finite number (nor an
+/// exact 0) or a sum overflowed, so that ordinary inputs keep their values
+/// to the bit and the others go to [`robust_spread`].
+fn plain_spread(a: &[&[f64]], z_first: &[f64], z_last: &[f64]) -> Option<f64> {
+    let n = a.len();
+    let dist = |p: &[f64], q: &[f64]| {
+        let squared = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        (squared.is_normal() || (squared == 0.0 && p == q)).then(|| squared.sqrt())
+    };
+    let gaps: Vec<f64> = a
+        .windows(2)
+        .map(|w| dist(w[0], w[1]))
+        .collect::<Option<_>>()?;
     let mean = gaps.iter().sum::<f64>() / gaps.len() as f64;
-    let d_f = dist(z_first, a[0]);
-    let d_l = dist(z_last, a[n - 1]);
+    let d_f = dist(z_first, a[0])?;
+    let d_l = dist(z_last, a[n - 1])?;
     let numerator = d_f + d_l + gaps.iter().map(|d| (d - mean).abs()).sum::<f64>();
     let denominator = d_f + d_l + (n - 1) as f64 * mean;
-    Ok(if denominator == 0.0 {
+    if !(numerator.is_finite() && denominator.is_finite()) {
+        return None;
+    }
+    Some(if denominator == 0.0 {
         0.0
     } else {
         numerator / denominator
     })
+}
+
+/// Δ without overflow or harmful underflow: the distances as [`Wide`]
+/// numbers (scaled as by `hypot`), divided by the largest of them (Δ does
+/// not change when every distance is scaled by one factor).
+fn robust_spread(a: &[&[f64]], z_first: &[f64], z_last: &[f64]) -> Result<f64> {
+    let n = a.len();
+    let dist = |p: &[f64], q: &[f64]| wide_norm::<false>(p, q, |x, y| x - y);
+    let gaps: Vec<Wide> = a.windows(2).map(|w| dist(w[0], w[1])).collect();
+    let (d_f, d_l) = (dist(z_first, a[0]), dist(z_last, a[n - 1]));
+    let largest = gaps.iter().copied().fold(d_f.max(d_l), Wide::max);
+    if largest.is_zero() {
+        return Ok(0.0);
+    }
+    // The denominator is at least the largest distance (1 after scaling):
+    // the scaled distances that underflow do not matter.
+    let gaps: Vec<f64> = gaps.iter().map(|d| d.ratio(largest)).collect();
+    let (d_f, d_l) = (d_f.ratio(largest), d_l.ratio(largest));
+    let mean = gaps.iter().sum::<f64>() / gaps.len() as f64;
+    let numerator = d_f + d_l + gaps.iter().map(|d| (d - mean).abs()).sum::<f64>();
+    let denominator = d_f + d_l + (n - 1) as f64 * mean;
+    Ok(numerator / denominator)
 }
