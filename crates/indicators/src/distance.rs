@@ -223,7 +223,7 @@ pub fn igd_plus(approximation: &[f64], reference_front: &[f64], objectives: usiz
         objectives,
         DistanceParams::new(),
         squared_plus_distance,
-        |z, a| plus_component(z, a),
+        plus_component,
     )
 }
 

@@ -126,7 +126,7 @@ pub fn hypervolume_with(
 /// `1e9` units of [`hypervolume_work`], about 10 s on one core of the
 /// project's machine for the hardest fronts (points on a sphere), far less
 /// on typical ones. It admits up to ~40 million points in 2 or 3
-/// objectives, ~31,000 in 4 or 5, ~4,000 in 6, ~370 in 8, 100 in 10 and 26
+/// objectives, ~31,000 in 4 or 5, ~4,000 in 6, ~370 in 8, 100 in 10 and 25
 /// in 15 objectives.
 pub const HYPERVOLUME_WORK_LIMIT: f64 = 1e9;
 
@@ -199,7 +199,7 @@ pub fn hypervolume_limited(
     reference: &[f64],
     work_limit: f64,
 ) -> Result<f64> {
-    if !(work_limit > 0.0) {
+    if work_limit.is_nan() || work_limit <= 0.0 {
         return Err(IndicatorError::InvalidWorkLimit { limit: work_limit });
     }
     check_input(points, objectives, reference, HypervolumeAlgorithm::Auto)?;

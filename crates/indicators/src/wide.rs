@@ -161,6 +161,15 @@ impl Wide {
             return Wide::new(direct);
         }
         let l = exponent * base.log2();
+        if !l.is_finite() {
+            // An exponent of ±inf (a power of 1e-320 or so): the value is
+            // beyond every range that matters here.
+            return if l > 0.0 {
+                Wide::scaled(1.0, i32::MAX)
+            } else {
+                Wide::ZERO
+            };
+        }
         let whole = l.floor();
         // Beyond the i32 range the value is 0 or "infinite" for every use here.
         let e = whole.clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as i32;

@@ -32,6 +32,8 @@ pub enum Dominance {
 /// assert_eq!(compare(&[1.0], &[1.0, 3.0]), Dominance::Incomparable);
 /// ```
 #[inline]
+// `!(x <= y)` is the point: one comparison that is also true for NaN.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn compare(a: &[f64], b: &[f64]) -> Dominance {
     if a.len() != b.len() {
         return Dominance::Incomparable;
@@ -102,6 +104,8 @@ fn relation(a_better: bool, b_better: bool) -> Dominance {
 /// assert!(!dominates(&[0.0], &[1.0, 1.0]));
 /// ```
 #[inline]
+// `!(x <= y)` is the point: one comparison that is also true for NaN.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn dominates(a: &[f64], b: &[f64]) -> bool {
     if a.len() != b.len() {
         return false;

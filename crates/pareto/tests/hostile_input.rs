@@ -38,7 +38,12 @@ fn crowding_distance_with_an_out_of_range_index_is_a_typed_error() {
     let data = [0.0, 1.0, 0.5, 0.5, 1.0, 0.0];
     let view = ObjectiveMatrix::new(&data, 2).unwrap();
     for variant in [CrowdingVariant::Paper, CrowdingVariant::DebC] {
-        for front in [vec![3], vec![0, 1, 2, 3], vec![0, usize::MAX, 1], vec![7, 0, 1]] {
+        for front in [
+            vec![3],
+            vec![0, 1, 2, 3],
+            vec![0, usize::MAX, 1],
+            vec![7, 0, 1],
+        ] {
             let largest = *front.iter().max().unwrap();
             let expected = ParetoError::IndexOutOfRange {
                 what: "point",
@@ -169,7 +174,10 @@ fn checked_accessors_name_the_index_and_the_length() {
     assert_eq!(a.try_objectives(0), Ok(&[1.0, 2.0][..]));
     assert_eq!(a.try_violation(0), Ok(0.0));
     assert_eq!(a.try_decision(1), Err(oob("member", 1, 1)));
-    assert_eq!(a.try_objectives(usize::MAX), Err(oob("member", usize::MAX, 1)));
+    assert_eq!(
+        a.try_objectives(usize::MAX),
+        Err(oob("member", usize::MAX, 1))
+    );
     assert_eq!(a.try_violation(1), Err(oob("member", 1, 1)));
 }
 
@@ -244,7 +252,13 @@ fn nan_never_dominates_and_is_never_dominated() {
 
 #[test]
 fn invalid_violations_make_a_point_incomparable() {
-    for bad in [f64::NAN, -1.0, -f64::MIN_POSITIVE, f64::INFINITY, f64::NEG_INFINITY] {
+    for bad in [
+        f64::NAN,
+        -1.0,
+        -f64::MIN_POSITIVE,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ] {
         // A feasible point used to "dominate" a NaN-violation point.
         assert!(!constrained_dominates(&[9.0], 0.0, &[1.0], bad), "{bad}");
         assert!(!constrained_dominates(&[1.0], bad, &[9.0], 0.0), "{bad}");
@@ -262,28 +276,43 @@ fn invalid_violations_make_a_point_incomparable() {
     assert!(constrained_dominates(&[1.0], -0.0, &[1.0], 0.5));
 }
 
+/// A candidate for an archive: decision, objectives, violation.
+type Candidate = (Vec<f64>, Vec<f64>, f64);
+
 /// Item 14: `Archive::insert` with NaN evicted a valid member (release), and
 /// a wrong-length `x` misaligned the stored rows.
 #[test]
 fn archive_insert_with_nan_evicts_nothing() {
     // Two objectives, feasible (the indexed path), three objectives (the
     // scan), infeasible members, and a bounded archive at capacity.
-    let cases: Vec<(Archive, Vec<(Vec<f64>, Vec<f64>, f64)>)> = vec![
+    let cases: Vec<(Archive, Vec<Candidate>)> = vec![
         (
             Archive::new(1, 2),
-            vec![(vec![0.0], vec![1.0, 2.0], 0.0), (vec![1.0], vec![2.0, 1.0], 0.0)],
+            vec![
+                (vec![0.0], vec![1.0, 2.0], 0.0),
+                (vec![1.0], vec![2.0, 1.0], 0.0),
+            ],
         ),
         (
             Archive::new(1, 3),
-            vec![(vec![0.0], vec![1.0, 2.0, 3.0], 0.0), (vec![1.0], vec![3.0, 2.0, 1.0], 0.0)],
+            vec![
+                (vec![0.0], vec![1.0, 2.0, 3.0], 0.0),
+                (vec![1.0], vec![3.0, 2.0, 1.0], 0.0),
+            ],
         ),
         (
             Archive::new(1, 2),
-            vec![(vec![0.0], vec![1.0, 2.0], 0.5), (vec![1.0], vec![2.0, 1.0], 0.5)],
+            vec![
+                (vec![0.0], vec![1.0, 2.0], 0.5),
+                (vec![1.0], vec![2.0, 1.0], 0.5),
+            ],
         ),
         (
             Archive::bounded(1, 2, 2),
-            vec![(vec![0.0], vec![1.0, 2.0], 0.0), (vec![1.0], vec![2.0, 1.0], 0.0)],
+            vec![
+                (vec![0.0], vec![1.0, 2.0], 0.0),
+                (vec![1.0], vec![2.0, 1.0], 0.0),
+            ],
         ),
     ];
     for (mut archive, members) in cases {
@@ -293,7 +322,7 @@ fn archive_insert_with_nan_evicts_nothing() {
         }
         let before = archive.clone();
         let cv = members[0].2;
-        let mut bad: Vec<(Vec<f64>, Vec<f64>, f64)> = Vec::new();
+        let mut bad: Vec<Candidate> = Vec::new();
         for k in 0..m {
             for value in [f64::NAN, f64::NEG_INFINITY, f64::INFINITY] {
                 let mut f = vec![0.0; m];
@@ -309,7 +338,11 @@ fn archive_insert_with_nan_evicts_nothing() {
         bad.push((vec![], vec![0.0; m], cv));
         bad.push((vec![9.0, 9.0], vec![0.0; m], cv));
         for (x, f, v) in &bad {
-            assert_eq!(archive.insert(x, f, *v), Insertion::Invalid, "{x:?} {f:?} {v}");
+            assert_eq!(
+                archive.insert(x, f, *v),
+                Insertion::Invalid,
+                "{x:?} {f:?} {v}"
+            );
             assert_eq!(archive, before, "{x:?} {f:?} {v}");
             assert!(archive.try_insert(x, f, *v).is_err(), "{x:?} {f:?} {v}");
             assert_eq!(archive, before);
@@ -364,15 +397,19 @@ fn crowding_over_a_range_beyond_f64_max_is_exact() {
     assert_eq!(d, vec![f64::INFINITY, 2.0, f64::INFINITY]);
     let c = crowding_distance(view, &[0, 1, 2], CrowdingVariant::DebC).unwrap();
     assert_eq!(c[1], 1.0); // (1 + 1) / 2
-    // Quarter of the range: the neighbours of the interior points are 2 MAX
-    // and MAX apart.
+                           // Quarter of the range: the neighbours of the interior points are 2 MAX
+                           // and MAX apart.
     let data = [-max, 4.0, -max / 2.0, 3.0, max / 2.0, 2.0, max, 1.0];
     let view = ObjectiveMatrix::new(&data, 2).unwrap();
     let d = crowding_distance(view, &[0, 1, 2, 3], CrowdingVariant::Paper).unwrap();
     assert_eq!(d[1], 0.75 + 2.0 / 3.0);
     assert_eq!(d[2], 0.75 + 2.0 / 3.0);
     // The fused small path and the general path agree, without NaN.
-    for algorithm in [SortAlgorithm::Auto, SortAlgorithm::Sweep2d, SortAlgorithm::DebFast] {
+    for algorithm in [
+        SortAlgorithm::Auto,
+        SortAlgorithm::Sweep2d,
+        SortAlgorithm::DebFast,
+    ] {
         let mut order = ParetoOrder::default();
         ParetoSorter::with_algorithm(algorithm)
             .order_into(view, None, &mut order)
