@@ -726,7 +726,19 @@ proptest! {
                     let got = got.unwrap();
                     // Near the subnormal range the scaled value has few bits.
                     let tol = if want != 0.0 && want.abs() < 1e-290 { 1e-6 } else { 1e-13 };
-                    prop_assert!(agree(got, want, tol), "{name} at 2^{s}: {got:e} vs {want:e}");
+                    // Spacing and spread subtract nearly equal distances: their
+                    // error is relative to the distances (coordinates <= 4 · 2^s),
+                    // not to the result, and the plain and scaled paths round
+                    // differently.
+                    let cancellation = match name {
+                        "spacing" => 1e-12 * scale2(8.0, s),
+                        "spread" => 1e-12,
+                        _ => 0.0,
+                    };
+                    prop_assert!(
+                        agree(got, want, tol) || (got - want).abs() <= cancellation,
+                        "{name} at 2^{s}: {got:e} vs {want:e}"
+                    );
                 }
             }
         }

@@ -92,10 +92,10 @@ pub fn keeps_old_state(
             let (low, high) = if d0 < d1 { (d0, d1) } else { (d1, d0) };
             return high <= 0.0 && low < 0.0;
         }
-        // A NaN difference (a NaN or two equal infinities): the comparisons,
-        // `!(a > b)`, not `a <= b`: a NaN is "not worse" there as well.
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        return !(a0 > b0) && !(a1 > b1) && (a0 < b0 || a1 < b1);
+        // A NaN difference (a NaN or two equal infinities): the comparisons
+        // of `dominates`, whose policy is that a vector with a NaN never
+        // dominates and is never dominated (`a <= b` is false for a NaN).
+        return a0 <= b0 && a1 <= b1 && (a0 < b0 || a1 < b1);
     }
     constrained_dominates(old_objectives, old_violation, new_objectives, new_violation)
 }
