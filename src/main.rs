@@ -220,6 +220,12 @@ struct HvArgs {
     /// Use this benchmark problem's reference point instead.
     #[arg(long)]
     problem: Option<String>,
+    /// Estimate by Monte-Carlo with this many samples (prints `value ± standard error`).
+    #[arg(long, value_name = "SAMPLES")]
+    monte_carlo: Option<u64>,
+    /// Seed of the Monte-Carlo samples.
+    #[arg(long, default_value_t = 0, requires = "monte_carlo")]
+    seed: u64,
 }
 
 #[derive(Args, Debug)]
@@ -299,7 +305,15 @@ fn run(command: Command) -> Result<String, loft::harness::HarnessError> {
         Command::Rank(f) => commands::rank(&f.file),
         Command::Nondominated(f) => commands::nondominated(&f.file),
         Command::Crowding(f) => commands::crowding(&f.file),
-        Command::Hv(a) => commands::hv(&a.file, a.reference.as_deref(), a.problem.as_deref()),
+        Command::Hv(a) => commands::hv(
+            &a.file,
+            a.reference.as_deref(),
+            a.problem.as_deref(),
+            a.monte_carlo.map(|samples| commands::MonteCarlo {
+                samples,
+                seed: a.seed,
+            }),
+        ),
         Command::Igd(a) => commands::igd(
             &a.file,
             a.front.as_deref(),
@@ -367,13 +381,21 @@ fn main() -> ExitCode {
                 // Help and version go to stdout with exit code 0.
                 return print_output(&e.render().to_string());
             }
-            // One line: clap's first line ("error: ...") without usage and tips.
+            // One line: clap's first paragraph ("error: ..." and, for a
+            // missing argument, the argument on the next line), joined,
+            // without the usage and the tips.
             let rendered = e.render().to_string();
-            let line = rendered
+            let first_paragraph: Vec<&str> = rendered
                 .lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("error: invalid arguments")
-                .trim_end();
+                .skip_while(|l| l.trim().is_empty())
+                .take_while(|l| !l.trim().is_empty())
+                .map(str::trim)
+                .collect();
+            let line = if first_paragraph.is_empty() {
+                "error: invalid arguments".to_string()
+            } else {
+                first_paragraph.join(" ")
+            };
             message(&format!("{line} (see `loft --help`)"));
             return ExitCode::from(2);
         }

@@ -300,3 +300,75 @@ fn huge_values_print_in_exponent_notation() {
         r.stdout
     );
 }
+
+#[test]
+fn exact_hypervolume_is_bounded_and_monte_carlo_is_an_explicit_option() {
+    let dir = tempfile::tempdir().unwrap();
+    // 100 points in 15 objectives: the exact value would take far beyond a minute.
+    let rows: String = (0..100)
+        .map(|i| {
+            (0..15)
+                .map(|k| format!("{}", ((i * 7 + k * 13) % 97) as f64 / 97.0))
+                .collect::<Vec<_>>()
+                .join(",")
+                + "\n"
+        })
+        .collect();
+    let f = write(dir.path(), "h15.csv", &rows);
+    let reference = vec!["1.1"; 15].join(",");
+    let started = std::time::Instant::now();
+    let r = loft(&["hv", &f, "--ref", &reference]);
+    assert_error(&r, &["too costly", "--monte-carlo"]);
+    assert!(started.elapsed().as_secs() < 10, "refused at once");
+    let r = loft(&[
+        "hv",
+        &f,
+        "--ref",
+        &reference,
+        "--monte-carlo",
+        "20000",
+        "--seed",
+        "5",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let again = loft(&[
+        "hv",
+        &f,
+        "--ref",
+        &reference,
+        "--monte-carlo",
+        "20000",
+        "--seed",
+        "5",
+    ]);
+    assert_eq!(r.stdout, again.stdout, "a function of the seed");
+    let (value, error) = r.stdout.trim().split_once(" ± ").unwrap();
+    let (value, error): (f64, f64) = (value.parse().unwrap(), error.parse().unwrap());
+    assert!(value > 0.0 && error > 0.0 && error < value, "{}", r.stdout);
+    // On a small set the estimate agrees with the exact value (3.25, algorithms.md §10).
+    let small = write(dir.path(), "z.csv", "0,1\n0.5,0.5\n1,0\n");
+    let r = loft(&["hv", &small, "--ref", "2,2", "--monte-carlo", "200000"]);
+    let (value, error) = r.stdout.trim().split_once(" ± ").unwrap();
+    let (value, error): (f64, f64) = (value.parse().unwrap(), error.parse().unwrap());
+    assert!((value - 3.25).abs() < 5.0 * error, "{value} ± {error}");
+    assert_error(
+        &loft(&["hv", &small, "--ref", "2,2", "--monte-carlo", "0"]),
+        &["invalid --monte-carlo `0`"],
+    );
+    assert_error(
+        &loft(&["hv", &small, "--ref", "2,2", "--seed", "3"]),
+        &["required arguments were not provided: --monte-carlo"],
+    );
+}
+
+#[test]
+fn toml_errors_are_one_line_naming_file_line_column_and_cause() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = write(
+        dir.path(),
+        "bad.toml",
+        "name = \"x\"\n[simulation]\nfoo = 1\n",
+    );
+    let r = loft_in(dir.path(), &["fly", "--scenario", &s]);
+    assert_error(&r, &["bad.toml: line 3, column 1: unknown field `foo`"]);
+}

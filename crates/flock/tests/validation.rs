@@ -468,8 +468,14 @@ proptest! {
 #[test]
 fn toml_errors_are_one_line_with_line_column_and_cause() {
     let cases = [
-        ("name = \"x\"\n[simulation]\nfoo = 1\n", "line 3, column 1: unknown field `foo`"),
-        ("name = \"x\"\n[simulation]\nts = \"fast\"\n", "line 3, column 6: invalid type"),
+        (
+            "name = \"x\"\n[simulation]\nfoo = 1\n",
+            "line 3, column 1: unknown field `foo`",
+        ),
+        (
+            "name = \"x\"\n[simulation]\nts = \"fast\"\n",
+            "line 3, column 6: invalid type",
+        ),
         ("name = \"x\"\n[simulation\n", "line 2, column"),
         ("name = \"été\"\nbad key = 1\n", "line 2, column 5"),
     ];
@@ -477,7 +483,10 @@ fn toml_errors_are_one_line_with_line_column_and_cause() {
         let e = Scenario::from_toml_str(text).unwrap_err();
         let message = e.to_string();
         assert!(matches!(e, ScenarioError::Syntax { .. }), "{e:?}");
-        assert!(message.starts_with(expected), "{message:?} does not start with {expected:?}");
+        assert!(
+            message.starts_with(expected),
+            "{message:?} does not start with {expected:?}"
+        );
         assert!(!message.contains('\n'), "{message:?}");
     }
 }

@@ -208,6 +208,26 @@ fn indicator_error(indicator: &str, e: impl std::fmt::Display) -> HarnessError {
     }
 }
 
+/// The exact hypervolume, or NaN (reported as undefined) when its cost
+/// would exceed [`loft_indicators::HYPERVOLUME_WORK_LIMIT`]: it grows
+/// exponentially with the objectives, and a many-objective comparison must
+/// not stall on it.
+fn bounded_hypervolume(
+    front: &[f64],
+    m: usize,
+    reference: &[f64],
+) -> std::result::Result<f64, loft_indicators::IndicatorError> {
+    match loft_indicators::hypervolume_limited(
+        front,
+        m,
+        reference,
+        loft_indicators::HYPERVOLUME_WORK_LIMIT,
+    ) {
+        Err(loft_indicators::IndicatorError::TooCostly { .. }) => Ok(f64::NAN),
+        other => other,
+    }
+}
+
 /// The indicators of a front against a prepared problem.
 ///
 /// # Errors
@@ -228,7 +248,7 @@ pub fn front_indicators(front: &[f64], problem: &PreparedProblem) -> Result<Fron
     }
     let size = front.len() / m;
     Ok(FrontIndicators {
-        hypervolume: loft_indicators::hypervolume(front, m, &problem.reference_point)
+        hypervolume: bounded_hypervolume(front, m, &problem.reference_point)
             .map_err(|e| indicator_error("hv", e))?,
         igd: loft_indicators::igd(front, z, m).map_err(|e| indicator_error("igd", e))?,
         igd_plus: loft_indicators::igd_plus(front, z, m).map_err(|e| indicator_error("igd+", e))?,
@@ -259,8 +279,7 @@ impl Observer for CurveObserver<'_> {
             (0.0, f64::INFINITY)
         } else {
             (
-                loft_indicators::hypervolume(&front, m, &self.problem.reference_point)
-                    .unwrap_or(f64::NAN),
+                bounded_hypervolume(&front, m, &self.problem.reference_point).unwrap_or(f64::NAN),
                 loft_indicators::igd(&front, &self.problem.true_front, m).unwrap_or(f64::NAN),
             )
         };

@@ -521,7 +521,7 @@ fn hostile() -> impl Strategy<Value = f64> {
 }
 
 fn valid_points(data: &[f64], m: usize) -> bool {
-    m > 0 && data.len() % m == 0 && data.iter().all(|v| v.is_finite())
+    m > 0 && data.len().is_multiple_of(m) && data.iter().all(|v| v.is_finite())
 }
 
 /// Every public indicator on the input: `(name, result)`.

@@ -41,14 +41,25 @@ pub fn benchmark_problem(name: &str) -> Result<Box<dyn loft_problems::BenchmarkP
     })
 }
 
-/// `loft hv FILE --ref R [--problem P]`: the hypervolume of the rows
-/// (dominated rows and rows not better than the reference point contribute
-/// nothing). Without `--ref` the problem's recommended reference point is used.
+/// `loft hv FILE --ref R | --problem P [--monte-carlo SAMPLES --seed S]`:
+/// the hypervolume of the rows (dominated rows and rows not better than the
+/// reference point contribute nothing). With `--problem` the problem's
+/// recommended reference point is used. The exact value is refused when its
+/// cost would exceed [`loft_indicators::HYPERVOLUME_WORK_LIMIT`] (it grows
+/// exponentially with the number of objectives); `estimate` gives a
+/// Monte-Carlo estimate printed as `value ± standard error` instead.
 ///
 /// # Errors
 /// Reader errors; [`HarnessError::InvalidOption`] for a missing or
-/// mismatched reference point; [`HarnessError::UnknownProblem`].
-pub fn hv(file: &str, reference: Option<&str>, problem: Option<&str>) -> Result<String> {
+/// mismatched reference point; [`HarnessError::UnknownProblem`];
+/// [`HarnessError::Indicator`] for a value that is too costly or not
+/// representable.
+pub fn hv(
+    file: &str,
+    reference: Option<&str>,
+    problem: Option<&str>,
+    estimate: Option<MonteCarlo>,
+) -> Result<String> {
     let points = read_points(file)?;
     let reference = match (reference, problem) {
         (Some(text), None) => {
@@ -75,9 +86,65 @@ pub fn hv(file: &str, reference: Option<&str>, problem: Option<&str>) -> Result<
             })
         }
     };
-    let value = loft_indicators::hypervolume(&points.values, points.objectives, &reference)
-        .map_err(|e| indicator_error("hypervolume", e))?;
-    Ok(lines(std::iter::once(format_value(value))))
+    let value = match estimate {
+        None => format_value(
+            loft_indicators::hypervolume_limited(
+                &points.values,
+                points.objectives,
+                &reference,
+                loft_indicators::HYPERVOLUME_WORK_LIMIT,
+            )
+            .map_err(|e| match e {
+                loft_indicators::IndicatorError::TooCostly {
+                    objectives, points, ..
+                } => indicator_error(
+                    "hypervolume",
+                    format!(
+                        "the exact value of {points} points in {objectives} objectives is too \
+                         costly (its work grows exponentially with the objectives); give \
+                         --monte-carlo SAMPLES for an estimate with its standard error"
+                    ),
+                ),
+                e => indicator_error("hypervolume", e),
+            })?,
+        ),
+        Some(MonteCarlo { samples, seed }) => {
+            if !(1..=loft_indicators::MONTE_CARLO_MAX_SAMPLES).contains(&samples) {
+                return Err(HarnessError::InvalidOption {
+                    option: "--monte-carlo".into(),
+                    value: samples.to_string(),
+                    reason: format!(
+                        "between 1 and {} samples",
+                        loft_indicators::MONTE_CARLO_MAX_SAMPLES
+                    ),
+                });
+            }
+            let e = loft_indicators::hypervolume_monte_carlo(
+                &points.values,
+                points.objectives,
+                &reference,
+                samples,
+                seed,
+            )
+            .map_err(|e| indicator_error("hypervolume (Monte-Carlo)", e))?;
+            format!(
+                "{} ± {}",
+                format_value(e.value),
+                format_value(e.standard_error)
+            )
+        }
+    };
+    Ok(lines(std::iter::once(value)))
+}
+
+/// A Monte-Carlo hypervolume estimate instead of the exact value: `samples`
+/// uniform points from the generator seeded with `seed`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MonteCarlo {
+    /// Samples drawn.
+    pub samples: u64,
+    /// Seed of the samples.
+    pub seed: u64,
 }
 
 /// Checks that the file has one column per objective of `problem` (given as

@@ -13,5 +13,7 @@ pub use csv_tools::{crowding, format_value, nondominated, parse_number_list, ran
 pub use experiments::{
     fly, load_scenario, paper, snapshot, FlyOptions, PaperOptions, SnapshotOptions,
 };
-pub use indicator_tools::{benchmark_problem, hv, igd, problem_names, DistanceIndicator};
+pub use indicator_tools::{
+    benchmark_problem, hv, igd, problem_names, DistanceIndicator, MonteCarlo,
+};
 pub use listing::list;
