@@ -141,7 +141,11 @@ fn bad_options_of_the_indicator_tools() {
     );
     assert_error(
         &loft(&["igd", &file, "--problem", "dtlz2:3"], None),
-        &["invalid --problem `dtlz2:3`", "3 objectives", "p.csv has 2 columns"],
+        &[
+            "invalid --problem `dtlz2:3`",
+            "3 objectives",
+            "p.csv has 2 columns",
+        ],
     );
     assert_error(
         &loft(&["igd", &file, "--problem", "zdt1", "--points", "0"], None),

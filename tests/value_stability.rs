@@ -45,13 +45,21 @@ fn flight_checksum(flight: &Flight) -> u64 {
     let mut hash = FNV_OFFSET;
     for r in &flight.records {
         let s = &r.state;
-        for v in [s.x, s.y, s.h, s.v, s.psi, s.lambda, r.theta_m, r.cost1, r.cost2, r.cost3, r.cost4, r.cv]
-            .into_iter()
-            .chain(r.weights.iter().copied())
+        for v in [
+            s.x, s.y, s.h, s.v, s.psi, s.lambda, r.theta_m, r.cost1, r.cost2, r.cost3, r.cost4,
+            r.cv,
+        ]
+        .into_iter()
+        .chain(r.weights.iter().copied())
         {
             mix(&mut hash, v.to_bits());
         }
-        for w in [r.evaluations, r.recreations, r.front_size as u64, r.fallback as u64] {
+        for w in [
+            r.evaluations,
+            r.recreations,
+            r.front_size as u64,
+            r.fallback as u64,
+        ] {
             mix(&mut hash, w);
         }
         for &o in &r.detected_obstacles {
@@ -91,19 +99,28 @@ fn runs_checksum(optimizer: &dyn Optimizer, budget: Budget, seeds: u64) -> Strin
 #[test]
 fn modified_mpio_table_2_on_zdt1_over_3000_seeds() {
     let o = ModifiedMpio::new(ModifiedMpioParams::paper()).unwrap();
-    assert_eq!(runs_checksum(&o, Budget::unlimited(), 3000), "74e35c644af94e79");
+    assert_eq!(
+        runs_checksum(&o, Budget::unlimited(), 3000),
+        "74e35c644af94e79"
+    );
 }
 
 #[test]
 fn basic_mpio_table_2_on_zdt1_over_3000_seeds() {
     let o = BasicMpio::new(MpioParams::paper()).unwrap();
-    assert_eq!(runs_checksum(&o, Budget::unlimited(), 3000), "e2518078b01dd567");
+    assert_eq!(
+        runs_checksum(&o, Budget::unlimited(), 3000),
+        "e2518078b01dd567"
+    );
 }
 
 #[test]
 fn nsga2_equal_budget_on_zdt1_over_3000_seeds() {
     let o = Nsga2::new(Nsga2Params::paper_equal_budget()).unwrap();
-    assert_eq!(runs_checksum(&o, Budget::evaluations(780), 3000), "2e0233da8bd4b14d");
+    assert_eq!(
+        runs_checksum(&o, Budget::evaluations(780), 3000),
+        "2e0233da8bd4b14d"
+    );
 }
 
 #[test]
@@ -113,7 +130,12 @@ fn nsga2_on_30_variable_zdt1_at_25000_evaluations() {
     let mut hash = FNV_OFFSET;
     for seed in 0..3 {
         let outcome = o
-            .run(&problem, Budget::evaluations(25_000), seed, &mut NoopObserver)
+            .run(
+                &problem,
+                Budget::evaluations(25_000),
+                seed,
+                &mut NoopObserver,
+            )
             .unwrap();
         outcome_checksum(&mut hash, &outcome);
     }

@@ -259,7 +259,6 @@ proptest! {
 #[test]
 fn the_largest_budget_is_sized_without_iterating_over_rounds() {
     let p = MpioParams::for_budget(u64::MAX, 100).unwrap();
-    assert!(p.base_evaluations() <= u64::MAX);
     assert_eq!(p.final_population(), Some(100));
     // One more round would not fit in the budget (the sizing is tight):
     // (K + 2) F + N_d (K + 1)(K + 2) / 2 > E, in exact integers.

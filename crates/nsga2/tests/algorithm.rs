@@ -398,7 +398,10 @@ fn mark_infeasible_never_leaves_a_nan_member_feasible() {
     assert_eq!(out.population.len(), 20);
     assert!(out.population.violations().iter().all(|&v| v == f64::MAX));
     for &i in &out.first_front {
-        assert!(out.population.violations()[i] > 0.0, "member {i} reported feasible");
+        assert!(
+            out.population.violations()[i] > 0.0,
+            "member {i} reported feasible"
+        );
     }
 }
 
@@ -436,7 +439,7 @@ proptest! {
         let mut crowding = vec![0.0; n];
         for r in 0..=ranks.iter().copied().max().unwrap_or(0) {
             let front: Vec<usize> = (0..n).filter(|&i| ranks[i] == r).collect();
-            let d = crowding_distance(matrix, &front, CrowdingVariant::Paper);
+            let d = crowding_distance(matrix, &front, CrowdingVariant::Paper).unwrap();
             for (&i, &c) in front.iter().zip(&d) {
                 crowding[i] = c;
             }
