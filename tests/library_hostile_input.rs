@@ -60,7 +60,7 @@ impl Problem for Shifty {
     fn dimension(&self) -> usize {
         2
     }
-    fn objectives(&self) -> usize {
+    fn objective_count(&self) -> usize {
         let calls = self
             .calls
             .fetch_add(1, std::sync::atomic::Ordering::Relaxed);

@@ -432,7 +432,7 @@ impl Problem for DecisionProblem {
         self.bounds.len()
     }
 
-    fn objectives(&self) -> usize {
+    fn objective_count(&self) -> usize {
         2
     }
 
@@ -440,7 +440,7 @@ impl Problem for DecisionProblem {
         &self.bounds
     }
 
-    fn constraints(&self) -> usize {
+    fn constraint_count(&self) -> usize {
         1
     }
 

@@ -196,7 +196,7 @@ impl PreparedProblem {
     }
 
     /// Number of objectives.
-    pub fn objectives(&self) -> usize {
+    pub fn objective_count(&self) -> usize {
         self.problem.objectives()
     }
 }

@@ -12,12 +12,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "{:<8} n={:<3} m={} ideal={:?} nadir={:?} r={:?} hv={:?} front(100)={} rows",
             p.name(),
             p.dimension(),
-            p.objectives(),
+            p.objective_count(),
             p.ideal_point(),
             p.nadir_point(),
             p.reference_point(),
             p.true_hypervolume(),
-            p.true_front(100).len() / p.objectives()
+            p.true_front(100).len() / p.objective_count()
         );
     }
     Ok(())

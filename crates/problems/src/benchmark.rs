@@ -68,14 +68,14 @@ macro_rules! forward_benchmark_problem {
             fn dimension(&self) -> usize {
                 self.0.dimension()
             }
-            fn objectives(&self) -> usize {
-                self.0.objectives()
+            fn objective_count(&self) -> usize {
+                self.0.objective_count()
             }
             fn bounds(&self) -> &loft_core::Bounds {
                 self.0.bounds()
             }
-            fn constraints(&self) -> usize {
-                self.0.constraints()
+            fn constraint_count(&self) -> usize {
+                self.0.constraint_count()
             }
             fn evaluate(
                 &self,

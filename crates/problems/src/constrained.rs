@@ -68,10 +68,10 @@ macro_rules! constrained_problem {
             fn dimension(&self) -> usize {
                 $dim
             }
-            fn objectives(&self) -> usize {
+            fn objective_count(&self) -> usize {
                 2
             }
-            fn constraints(&self) -> usize {
+            fn constraint_count(&self) -> usize {
                 $ncons
             }
             fn bounds(&self) -> &Bounds {

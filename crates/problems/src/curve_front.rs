@@ -30,7 +30,7 @@ const TOLERANCE: f64 = 1e-9;
 impl CurveFront {
     /// Samples every piece at `samples` points.
     pub(crate) fn new(problem: &dyn Problem, pieces: &[Piece], samples: usize) -> Self {
-        let mut eval = Evaluation::new(problem.objectives(), problem.constraints());
+        let mut eval = Evaluation::new(problem.objective_count(), problem.constraint_count());
         // (f1, f2, piece, sample index)
         let mut all: Vec<(f64, f64, usize, usize)> = Vec::new();
         for (k, piece) in pieces.iter().enumerate() {

@@ -98,7 +98,7 @@ impl Problem for Dtlz {
         self.bounds.len()
     }
 
-    fn objectives(&self) -> usize {
+    fn objective_count(&self) -> usize {
         self.objectives
     }
 

@@ -87,7 +87,7 @@ impl Problem for Zdt {
         self.bounds.len()
     }
 
-    fn objectives(&self) -> usize {
+    fn objective_count(&self) -> usize {
         2
     }
 

@@ -142,7 +142,7 @@ fn sampled_fronts_reproduce_the_true_hypervolume() {
 #[test]
 fn front_samples_are_non_dominated_and_sized() {
     for p in all_problems() {
-        let m = p.objectives();
+        let m = p.objective_count();
         for n in [0usize, 1, 2, 37, 500] {
             let front = p.true_front(n);
             assert_eq!(front.len() % m, 0);
@@ -234,7 +234,7 @@ fn pareto_optimal_decisions_evaluate_onto_the_front() {
 fn random_decisions_never_beat_the_front() {
     let mut rng = rng_from_seed(11);
     for p in all_problems() {
-        let m = p.objectives();
+        let m = p.objective_count();
         let front = p.true_front(400);
         let scale: Vec<f64> = p
             .nadir_point()
@@ -316,12 +316,12 @@ fn registry_round_trips_and_errors_are_typed() {
         assert!(p.name().starts_with(&name), "{name} -> {}", p.name());
         assert_eq!(by_name(p.name()).unwrap().name(), p.name());
         assert!(!p.description().is_empty());
-        assert_eq!(p.reference_point().len(), p.objectives());
+        assert_eq!(p.reference_point().len(), p.objective_count());
         assert!(p.true_hypervolume().is_some(), "{name}");
     }
     assert_eq!(catalogue().len(), names().len());
     assert_eq!(
-        by_name(" DTLZ7 ").unwrap().objectives(),
+        by_name(" DTLZ7 ").unwrap().objective_count(),
         DEFAULT_DTLZ_OBJECTIVES
     );
     assert_eq!(by_name("dtlz1:6").unwrap().dimension(), 10);
@@ -377,7 +377,7 @@ fn wrong_decision_length_is_an_error_not_a_panic() {
 #[test]
 fn the_true_front_dominates_every_feasible_random_point() {
     let mut rng = rng_from_seed(21);
-    for p in all_problems().into_iter().filter(|p| p.objectives() == 2) {
+    for p in all_problems().into_iter().filter(|p| p.objective_count() == 2) {
         let front = p.true_front(20_000);
         let pts: Vec<[f64; 2]> = front.chunks_exact(2).map(|r| [r[0], r[1]]).collect();
         // pts is sorted by f1 ascending (f2 descending) for every 2-D sampler.

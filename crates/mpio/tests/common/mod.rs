@@ -68,13 +68,13 @@ impl<P: Problem> Problem for Logged<P> {
     fn dimension(&self) -> usize {
         self.inner.dimension()
     }
-    fn objectives(&self) -> usize {
+    fn objective_count(&self) -> usize {
         self.inner.objectives()
     }
     fn bounds(&self) -> &Bounds {
         self.inner.bounds()
     }
-    fn constraints(&self) -> usize {
+    fn constraint_count(&self) -> usize {
         self.inner.constraints()
     }
     fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
