@@ -85,13 +85,26 @@ impl<'a, S: Solver + ?Sized> Executor<'a, S> {
     /// [`OptimizeError::Evaluation`] for a failed evaluation; the solver's
     /// own errors.
     pub fn run(self, observer: &mut dyn Observer) -> Result<Outcome, OptimizeError> {
+        self.run_to_state(observer).map(|(outcome, _)| outcome)
+    }
+
+    /// [`run`](Self::run), also returning the solver's final state (e.g. an
+    /// MPIO's archive, PIO's elitist best).
+    ///
+    /// # Errors
+    /// As [`run`](Self::run).
+    pub fn run_to_state(
+        self,
+        observer: &mut dyn Observer,
+    ) -> Result<(Outcome, S::State), OptimizeError> {
         let started = Instant::now();
         let (solver, problem, budget) = (self.solver, self.problem, self.budget);
         let evaluator = Evaluator::new(problem)?
             .with_policy(solver.non_finite_policy())
             .with_budget(budget.max_evaluations);
         solver.check_problem(problem)?;
-        check_budget(solver, problem, &budget)?;
+        let schedule = solver.schedule(problem);
+        check_budget(solver, problem, &budget, schedule.as_ref())?;
         let mut ctx = Context::new(evaluator, rng_from_seed(self.seed), budget);
         // The budget covers the initial population (checked above), so a
         // refusal here is an error of the solver's `initial_evaluations`.
@@ -108,8 +121,14 @@ impl<'a, S: Solver + ?Sized> Executor<'a, S> {
             if budget.iterations_reached(iteration) {
                 break Termination::IterationBudget;
             }
-            if budget.max_time.is_some_and(|limit| started.elapsed() >= limit) {
+            if budget
+                .max_time
+                .is_some_and(|limit| started.elapsed() >= limit)
+            {
                 break Termination::TimeLimit;
+            }
+            if schedule.as_ref().is_some_and(|s| iteration >= s.iterations) {
+                break Termination::ScheduleComplete;
             }
             let step = match solver.step(&mut state, &mut ctx) {
                 Ok(step) => step,
@@ -138,7 +157,9 @@ impl<'a, S: Solver + ?Sized> Executor<'a, S> {
             .population(&state)
             .try_to_population()
             .map_err(OptimizeError::Population)?;
-        Outcome::from_population(population, ctx.evaluator.counts(), iteration, termination)
+        let outcome =
+            Outcome::from_population(population, ctx.evaluator.counts(), iteration, termination)?;
+        Ok((outcome, state))
     }
 }
 
@@ -163,6 +184,7 @@ fn check_budget<S: Solver + ?Sized>(
     solver: &S,
     problem: &dyn Problem,
     budget: &Budget,
+    schedule: Option<&crate::solver::Schedule>,
 ) -> Result<(), OptimizeError> {
     let needed = solver.initial_evaluations(problem);
     if let Some(given) = budget.max_evaluations {
@@ -174,7 +196,7 @@ fn check_budget<S: Solver + ?Sized>(
             });
         }
     }
-    let Some(schedule) = solver.schedule(problem) else {
+    let Some(schedule) = schedule else {
         return if budget.max_evaluations.is_none() && budget.max_iterations.is_none() {
             // A time limit alone is fine for an open-ended solver; nothing at all is not.
             match budget.max_time {
@@ -208,7 +230,7 @@ fn check_budget<S: Solver + ?Sized>(
             schedule_evaluations: schedule.evaluations,
             schedule_iterations: schedule.iterations,
             requested,
-            hint: schedule.resize_hint,
+            hint: schedule.resize_hint.clone(),
         });
     }
     Ok(())

@@ -19,9 +19,10 @@ pub fn row_mut(matrix: &mut [f64], i: usize, width: usize) -> &mut [f64] {
     &mut matrix[i * width..(i + 1) * width]
 }
 
-/// Deletes the rows `doomed` (ascending, distinct, all `< rows`) of a
-/// row-major `matrix` of `rows` rows of `width`: the other rows move up, in
-/// order, and the matrix is truncated to them.
+/// Deletes the rows `doomed` (ascending, distinct) of a row-major `matrix`
+/// of rows of `width` values: the other rows move up, in order, and the
+/// matrix is truncated to them. With `width = 0` (e.g. the constraint rows of
+/// an unconstrained problem) there is nothing to delete.
 ///
 /// ```
 /// let mut m = vec![0, 0, 1, 1, 2, 2, 3, 3];
@@ -32,7 +33,10 @@ pub fn row_mut(matrix: &mut [f64], i: usize, width: usize) -> &mut [f64] {
 /// # Panics
 /// If `doomed` is not ascending or names a row that does not exist.
 pub fn delete_rows<T: Copy>(matrix: &mut Vec<T>, width: usize, doomed: &[usize]) {
-    let rows = if width == 0 { 0 } else { matrix.len() / width };
+    if width == 0 {
+        return; // rows of nothing: the matrix is empty whatever the row count
+    }
+    let rows = matrix.len() / width;
     assert!(
         doomed.windows(2).all(|w| w[0] < w[1]) && doomed.last().is_none_or(|&r| r < rows),
         "doomed rows must be ascending and below {rows}"
@@ -40,7 +44,10 @@ pub fn delete_rows<T: Copy>(matrix: &mut Vec<T>, width: usize, doomed: &[usize])
     for (k, &doomed_row) in doomed.iter().enumerate() {
         let end = doomed.get(k + 1).map_or(rows, |&next| next);
         // The rows between the k-th and the next doomed row move up by k + 1.
-        matrix.copy_within((doomed_row + 1) * width..end * width, (doomed_row - k) * width);
+        matrix.copy_within(
+            (doomed_row + 1) * width..end * width,
+            (doomed_row - k) * width,
+        );
     }
     matrix.truncate((rows - doomed.len()) * width);
 }

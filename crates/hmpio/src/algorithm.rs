@@ -1,7 +1,9 @@
-//! The modified MPIO as a [`loft_core::Optimizer`].
+//! The modified MPIO as a [`loft_core::Solver`].
 
-use loft_core::{Budget, Observer, OptimizeError, Optimizer, Outcome, Problem};
-use loft_mpio::engine::run_schedule;
+use loft_core::{
+    Context, NonFinitePolicy, OptimizeError, PopulationRef, Problem, Schedule, Solver, Step,
+};
+use loft_mpio::engine::{self, MpioState};
 
 use crate::errors::HmpioError;
 use crate::hyperparams::{ModifiedMpioParams, ValidModifiedMpioParams};
@@ -31,8 +33,7 @@ use crate::hyperparams::{ModifiedMpioParams, ValidModifiedMpioParams};
 /// })?;
 /// let hmpio = ModifiedMpio::new(ModifiedMpioParams::paper())?;
 /// let out = hmpio.run(&zdt1, Budget::unlimited(), 7, &mut NoopObserver)?;
-/// assert_eq!(out.evaluations.base, 780);
-/// assert_eq!(out.population.len(), 20);
+/// assert_eq!((out.evaluations.base, out.population.len(), out.iterations), (780, 20, 19));
 /// assert!(!out.first_front.is_empty());
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -58,26 +59,37 @@ impl ModifiedMpio {
     }
 }
 
-impl Optimizer for ModifiedMpio {
+impl Solver for ModifiedMpio {
+    type State = MpioState;
+
     fn name(&self) -> &str {
         "hmpio"
     }
 
-    fn run(
-        &self,
-        problem: &dyn Problem,
-        budget: Budget,
-        seed: u64,
-        observer: &mut dyn Observer,
-    ) -> Result<Outcome, OptimizeError> {
-        run_schedule(
-            self.name(),
+    fn non_finite_policy(&self) -> NonFinitePolicy {
+        self.params.shared().params().non_finite_policy
+    }
+
+    fn initial_evaluations(&self, _: &dyn Problem) -> u64 {
+        self.params.shared().params().population as u64
+    }
+
+    fn schedule(&self, _: &dyn Problem) -> Option<Schedule> {
+        Some(engine::schedule(
             self.params.shared(),
-            self.params.learning(),
-            problem,
-            budget,
-            seed,
-            observer,
-        )
+            "size it with `ModifiedMpioParams::for_budget(evaluations, final_population)`",
+        ))
+    }
+
+    fn init(&self, ctx: &mut Context<'_>) -> Result<MpioState, OptimizeError> {
+        engine::initial(self.params.shared(), ctx)
+    }
+
+    fn step(&self, state: &mut MpioState, ctx: &mut Context<'_>) -> Result<Step, OptimizeError> {
+        engine::round(self.params.shared(), self.params.learning(), state, ctx)
+    }
+
+    fn population<'s>(&self, state: &'s MpioState) -> PopulationRef<'s> {
+        state.population()
     }
 }

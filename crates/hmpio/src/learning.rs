@@ -151,11 +151,11 @@ impl Hierarchy for HierarchicalLearning {
     /// assert_eq!(x, [0.4, 0.8 + 0.005]);
     /// # Ok::<(), loft_core::ProblemError>(())
     /// ```
-    fn follow<U: UniformSource + ?Sized>(
+    fn follow(
         &self,
         view: &FollowerView<'_>,
         position: &mut [f64],
-        uniforms: &mut U,
+        uniforms: &mut dyn UniformSource,
     ) {
         for _ in 0..self.learning_strength {
             let lesson = draw_lesson(view.rank, view.dimension, self.learning_noise, uniforms);

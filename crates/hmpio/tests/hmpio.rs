@@ -6,18 +6,18 @@ mod common;
 
 use common::{bnh, half_feasible, parse_evaluation_log, zdt1, Logged};
 use loft_core::{
-    Bounds, Budget, CountingProblem, FnProblem, NoopObserver, Optimizer, Problem,
-    RecordingObserver, Snapshot,
+    Bounds, Budget, CountingProblem, FnProblem, NoopObserver, Optimizer, Population, Problem,
+    RecordingObserver, Termination,
 };
 use loft_hmpio::{leader_count, LearningNoise, ModifiedMpio, ModifiedMpioParams};
 use loft_mpio::{BasicMpio, MpioParams};
 use loft_pareto::{constrained_dominates, pareto_order, ObjectiveMatrix, ParetoOrder};
 use proptest::prelude::*;
 
-fn order_of(view: &Snapshot, m: usize, constrained: bool) -> ParetoOrder {
+fn order_of(view: &Population, constrained: bool) -> ParetoOrder {
     pareto_order(
-        ObjectiveMatrix::new(&view.objective_values, m).unwrap(),
-        constrained.then_some(view.violations.as_slice()),
+        ObjectiveMatrix::new(view.objective_matrix(), view.objective_count()).unwrap(),
+        constrained.then_some(view.violations()),
     )
     .unwrap()
 }
@@ -34,13 +34,14 @@ fn table_2_runs_780_base_evaluations_and_ends_with_20_pigeons() {
     assert_eq!(out.evaluations.base, 780);
     assert_eq!(problem.count(), 780);
     assert_eq!(out.population.len(), 20);
-    assert_eq!(out.iterations, 20);
-    assert_eq!(views.snapshots.len(), 20);
+    assert_eq!(out.iterations, 19);
+    assert_eq!(out.termination, Termination::ScheduleComplete);
+    assert_eq!(views.records.len(), 20);
     assert_eq!(
         views
-            .snapshots
+            .records
             .iter()
-            .map(|v| v.violations.len())
+            .map(|v| v.population.len())
             .collect::<Vec<_>>(),
         (0..20).map(|k| 58 - 2 * k).collect::<Vec<_>>()
     );
@@ -203,26 +204,26 @@ proptest! {
             .run(&problem, Budget::unlimited(), seed, &mut views).unwrap();
         prop_assert_eq!(out.evaluations.base, params.base_evaluations());
         let nd = params.shared.reduction;
-        for pair in views.snapshots.windows(2) {
-            let (old, new) = (&pair[0], &pair[1]);
-            let n = old.violations.len();
-            let order = order_of(old, 2, false);
+        for pair in views.records.windows(2) {
+            let (old, new) = (&pair[0].population, &pair[1].population);
+            let n = old.len();
+            let order = order_of(old, false);
             let leaders = leader_count(params.leader_fraction, n);
             let survivors: Vec<usize> = (0..n).filter(|&i| order.rank[i] <= n - nd).collect();
-            prop_assert_eq!(survivors.len(), new.violations.len());
+            prop_assert_eq!(survivors.len(), new.len());
             for (k, &i) in survivors.iter().enumerate() {
-                let x = &new.decisions[k * d..(k + 1) * d];
+                let x = new.decision(k);
                 prop_assert!(bounds.contains(x));
                 prop_assert!(!constrained_dominates(
-                    &old.objective_values[2 * i..2 * i + 2], old.violations[i],
-                    &new.objective_values[2 * k..2 * k + 2], new.violations[k]));
+                    old.objectives(i), old.violation(i),
+                    new.objectives(k), new.violation(k)));
                 let rank = order.rank[i];
                 if rank <= leaders {
                     continue;
                 }
                 for (j, &value) in x.iter().enumerate() {
-                    let own = old.decisions[i * d + j] == value;
-                    let learned = (0..n).any(|t| order.rank[t] < rank && old.decisions[t * d + j] == value);
+                    let own = old.decision(i)[j] == value;
+                    let learned = (0..n).any(|t| order.rank[t] < rank && old.decision(t)[j] == value);
                     prop_assert!(own || learned, "follower of rank {} took {} in dimension {}", rank, value, j);
                 }
             }

@@ -1,8 +1,10 @@
 //! Basic MPIO as a [`loft_core::Optimizer`].
 
-use loft_core::{Budget, Observer, OptimizeError, Optimizer, Outcome, Problem};
+use loft_core::{
+    Context, NonFinitePolicy, OptimizeError, PopulationRef, Problem, Schedule, Solver, Step,
+};
 
-use crate::engine::{run_schedule, AllLeaders};
+use crate::engine::{self, AllLeaders, MpioState};
 use crate::errors::MpioError;
 use crate::hyperparams::{MpioParams, ValidMpioParams};
 
@@ -28,8 +30,7 @@ use crate::hyperparams::{MpioParams, ValidMpioParams};
 /// })?;
 /// let mpio = BasicMpio::new(MpioParams::paper())?;
 /// let out = mpio.run(&p, Budget::unlimited(), 42, &mut NoopObserver)?;
-/// assert_eq!(out.evaluations.base, 780);
-/// assert_eq!(out.population.len(), 20);
+/// assert_eq!((out.evaluations.base, out.population.len(), out.iterations), (780, 20, 19));
 /// // The Pareto set of Schaffer N.1 is [0, 2].
 /// for x in out.front().decision_matrix() {
 ///     assert!((-0.1..=2.1).contains(x));
@@ -58,26 +59,37 @@ impl BasicMpio {
     }
 }
 
-impl Optimizer for BasicMpio {
+impl Solver for BasicMpio {
+    type State = MpioState;
+
     fn name(&self) -> &str {
         "mpio"
     }
 
-    fn run(
-        &self,
-        problem: &dyn Problem,
-        budget: Budget,
-        seed: u64,
-        observer: &mut dyn Observer,
-    ) -> Result<Outcome, OptimizeError> {
-        run_schedule(
-            self.name(),
+    fn non_finite_policy(&self) -> NonFinitePolicy {
+        self.params.params().non_finite_policy
+    }
+
+    fn initial_evaluations(&self, _: &dyn Problem) -> u64 {
+        self.params.params().population as u64
+    }
+
+    fn schedule(&self, _: &dyn Problem) -> Option<Schedule> {
+        Some(engine::schedule(
             &self.params,
-            &AllLeaders,
-            problem,
-            budget,
-            seed,
-            observer,
-        )
+            "size it with `MpioParams::for_budget(evaluations, final_population)`",
+        ))
+    }
+
+    fn init(&self, ctx: &mut Context<'_>) -> Result<MpioState, OptimizeError> {
+        engine::initial(&self.params, ctx)
+    }
+
+    fn step(&self, state: &mut MpioState, ctx: &mut Context<'_>) -> Result<Step, OptimizeError> {
+        engine::round(&self.params, &AllLeaders, state, ctx)
+    }
+
+    fn population<'s>(&self, state: &'s MpioState) -> PopulationRef<'s> {
+        state.population()
     }
 }

@@ -1,6 +1,6 @@
 //! Typed errors of loft-mpio.
 
-use loft_core::{EvaluationError, ProblemError};
+use loft_core::{OptimizeError, ProblemError};
 use thiserror::Error;
 
 /// Parameters of (basic) MPIO that cannot be used. Each variant names the
@@ -95,25 +95,12 @@ pub enum PioError {
         /// Upper end.
         upper: f64,
     },
-    /// The problem has other than one objective.
-    #[error("PIO minimises one objective; problem `{problem}` has {objectives}")]
-    NotSingleObjective {
-        /// The problem's name.
-        problem: String,
-        /// Its number of objectives.
-        objectives: usize,
-    },
-    /// A fitness value `f <= -ε` makes the landmark weight `W = 1 / (f + ε)` of
-    /// Eq. 2 non-positive; PIO's landmark operator needs fitness values above `-ε`.
-    #[error("landmark weight W = 1 / (fitness + epsilon) is not positive for fitness {fitness} (Eq. 2 needs fitness > -epsilon)")]
-    NonPositiveWeight {
-        /// The offending fitness value.
-        fitness: f64,
-    },
-    /// The problem is malformed.
+    /// The bounds given to [`Pio::minimize`](crate::Pio::minimize) cannot make a problem.
     #[error(transparent)]
     Problem(#[from] ProblemError),
-    /// An evaluation failed.
+    /// The run failed: a non-finite fitness value, a problem PIO cannot
+    /// solve (not single-objective, constrained, or a fitness `<= -ε` that
+    /// Eq. 2's landmark weights cannot take).
     #[error(transparent)]
-    Evaluation(#[from] EvaluationError),
+    Run(#[from] OptimizeError),
 }

@@ -13,10 +13,12 @@
 //!   pull is Eq. 1), velocity clamping (Eq. 20), the clamped position update,
 //!   the landmark mean of the first front (Eq. 18), PIO's weighted centre and
 //!   landmark move (Eq. 2).
-//! * [`retention`]: re-creation of infeasible pigeons and greedy retention.
-//! * [`engine`]: the MPIO schedule of spec §3.8 over a pluggable
-//!   [`Hierarchy`](engine::Hierarchy) of leaders and followers, with the
-//!   external [`loft_pareto::Archive`] and the random global best.
+//! * [`retention`]: re-creation of infeasible pigeons (greedy retention is
+//!   constrained domination).
+//! * [`engine`]: the MPIO schedule of spec §3.8 as the two steps of a
+//!   [`loft_core::Solver`], over a pluggable [`Hierarchy`](engine::Hierarchy)
+//!   of leaders and followers, with the external [`loft_pareto::Archive`] and
+//!   the random global best.
 //! * [`BasicMpio`] ([`MpioParams`]): basic MPIO, every pigeon a general
 //!   leader — a reconstruction of Qiu & Duan 2015 (\[A30\]).
 //! * [`Pio`] ([`PioParams`]): the original single-objective PIO, Eqs. 1–2.
@@ -31,7 +33,7 @@
 //!     f[1] = g * (1.0 - (x[0] / g).sqrt());
 //! })?;
 //! let out = BasicMpio::new(MpioParams::paper())?.run(&zdt1, Budget::unlimited(), 3, &mut NoopObserver)?;
-//! assert_eq!((out.evaluations.base, out.population.len(), out.iterations), (780, 20, 20));
+//! assert_eq!((out.evaluations.base, out.population.len(), out.iterations), (780, 20, 19));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
@@ -48,7 +50,6 @@ mod hyperparams;
 pub mod operators;
 mod pio;
 mod pio_params;
-mod ranking;
 pub mod retention;
 mod uniform;
 
@@ -56,11 +57,10 @@ pub use algorithm::BasicMpio;
 pub use errors::{MpioError, PioError};
 pub use hyperparams::{GlobalBestDraw, MpioParams, ValidMpioParams, VelocityScaling};
 pub use operators::{
-    advance_position, clamp_position, clamp_velocity, fly_leader_per_pigeon, halve_ceiling,
-    landmark_mean, landmark_move, log_blend, update_velocity, weighted_center, LeaderCoefficients,
-    Pull, RandomDraws,
+    advance_position, clamp_position, clamp_velocity, halve_ceiling, landmark_mean, landmark_move,
+    log_blend, update_velocity, weighted_center, LeaderCoefficients, Pull, RandomDraws,
 };
 pub use pio::{Pio, PioOutcome};
 pub use pio_params::{LandmarkSchedule, PioParams, ValidPioParams};
-pub use retention::{keeps_old_state, recreate_while_infeasible};
+pub use retention::recreate_while_infeasible;
 pub use uniform::{ScriptedUniforms, UniformSource};

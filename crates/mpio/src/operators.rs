@@ -163,99 +163,6 @@ pub fn clamp_velocity(velocity: &mut [f64], lower: &[f64], upper: &[f64]) {
     }
 }
 
-/// A general leader's flight (Eqs. 19 and 20) with one draw per pull per
-/// pigeon ([`RandomDraws::PerPigeon`]) in one pass over the dimensions:
-/// exactly [`update_velocity`], [`clamp_velocity`] (limits `lower`,
-/// `upper`) and [`advance_position`] in sequence. The draws are taken in the
-/// same order (`pulls[0]`, then `pulls[1]`) and every component goes through
-/// the same floating-point operations in the same order, so the results are
-/// bit-identical; the single loop saves the three passes' iterator overhead
-/// in the engine's inner loop. The clamp is `f64::clamp` without its
-/// `lower <= upper` assertion (the velocity limits are checked parameters).
-///
-/// ```
-/// use loft_core::Bounds;
-/// use loft_mpio::{fly_leader_per_pigeon, Pull, ScriptedUniforms};
-/// let bounds = Bounds::unit(2)?;
-/// let (xg, xc) = ([1.0, 0.0], [0.5, 0.5]);
-/// let pulls = [Pull { target: &xg, weight: 1.0 }, Pull { target: &xc, weight: 0.0 }];
-/// let mut v = [0.0, 0.0];
-/// let mut next = [0.0; 2];
-/// let mut draws = ScriptedUniforms::new([0.5, 0.5]);
-/// fly_leader_per_pigeon(&mut v, &[0.5, 0.5], 1.0, &pulls, &mut draws, &[-0.1; 2], &[0.1; 2], &bounds, &mut next);
-/// assert_eq!(v, [0.1, -0.1]);
-/// assert_eq!(next, [0.6, 0.4]);
-/// # Ok::<(), loft_core::ProblemError>(())
-/// ```
-#[inline]
-#[allow(clippy::too_many_arguments)]
-pub fn fly_leader_per_pigeon<U: UniformSource + ?Sized>(
-    velocity: &mut [f64],
-    previous: &[f64],
-    decay: f64,
-    pulls: &[Pull<'_>; 2],
-    uniforms: &mut U,
-    lower: &[f64],
-    upper: &[f64],
-    bounds: &Bounds,
-    next: &mut [f64],
-) {
-    let limits = FlightLimits {
-        velocity_lower: lower,
-        velocity_upper: upper,
-        lower: bounds.lower(),
-        upper: bounds.upper(),
-    };
-    fly_leader(velocity, previous, decay, pulls, uniforms, &limits, next);
-}
-
-/// The limits a general leader's flight applies (Eq. 20): `[V_L, V_U]` and
-/// `[X_L, X_U]`, one value per dimension each.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct FlightLimits<'a> {
-    pub(crate) velocity_lower: &'a [f64],
-    pub(crate) velocity_upper: &'a [f64],
-    pub(crate) lower: &'a [f64],
-    pub(crate) upper: &'a [f64],
-}
-
-/// The body of [`fly_leader_per_pigeon`]. The engine calls it with every
-/// slice cut to the dimension once per round, so that the length checks
-/// below fold away in its inner loop.
-#[inline(always)]
-pub(crate) fn fly_leader<U: UniformSource + ?Sized>(
-    velocity: &mut [f64],
-    previous: &[f64],
-    decay: f64,
-    pulls: &[Pull<'_>; 2],
-    uniforms: &mut U,
-    limits: &FlightLimits<'_>,
-    next: &mut [f64],
-) {
-    let d = velocity.len();
-    // Equal lengths up front, so the loop below has no bounds checks.
-    let (previous, next) = (&previous[..d], &mut next[..d]);
-    let (lower, upper) = (&limits.velocity_lower[..d], &limits.velocity_upper[..d]);
-    let (global, landmark) = (&pulls[0].target[..d], &pulls[1].target[..d]);
-    let (x_lower, x_upper) = (&limits.lower[..d], &limits.upper[..d]);
-    let scale_global = uniforms.next_uniform() * pulls[0].weight;
-    let scale_landmark = uniforms.next_uniform() * pulls[1].weight;
-    for k in 0..d {
-        let x = previous[k];
-        let mut v = velocity[k] * decay;
-        v += scale_global * (global[k] - x);
-        v += scale_landmark * (landmark[k] - x);
-        if v < lower[k] {
-            v = lower[k];
-        }
-        if v > upper[k] {
-            v = upper[k];
-        }
-        velocity[k] = v;
-        next[k] = clamp_position(x + v, x_lower[k], x_upper[k]);
-    }
-}
-
 /// Position update of Eqs. 1 and 20: `X^{Nc} = clamp(X^{Nc-1} + V^{Nc}, X_L, X_U)`
 /// (the seed's "revise ... within [X_L, X_U]", \[A5\]), written into `next`.
 ///
@@ -277,15 +184,11 @@ pub fn advance_position(previous: &[f64], velocity: &[f64], bounds: &Bounds, nex
     }
 }
 
-/// `value.max(lower).min(upper)`, the clamp of a moved position into its
-/// bounds (Eq. 20), written as the two comparisons it stands for: a NaN
-/// `value` gives `lower` (as `f64::max` does), and of two equal values the
-/// one kept is `value` (`f64::max` and `f64::min` leave the sign of a zero
-/// tie open; x86-64 code for them keeps `value` as well, so the result is
-/// the same bit for bit). Not `f64::clamp`: no `lower <= upper` assertion in
-/// the inner loop (the bounds are checked), and not `max`/`min`: their NaN
-/// handling costs five extra instructions each, while the comparisons
-/// compile to a compare-and-select and a single `minsd`.
+/// The clamp of a moved position into its bounds (Eq. 20,
+/// `value.max(lower).min(upper)`) with its two edge cases fixed: a NaN
+/// `value` gives `lower`, and when `value` equals a bound (`0.0` and `-0.0`
+/// are equal) `value` itself is kept, so the sign of a zero never depends on
+/// how `f64::max`/`f64::min` break ties.
 ///
 /// ```
 /// use loft_mpio::clamp_position;
@@ -547,41 +450,5 @@ mod tests {
             }
         }
 
-        /// The fused leader flight is bit-identical to the three operators
-        /// in sequence (velocities beyond the limits, positions beyond the
-        /// bounds, both pulls), and consumes the same two draws.
-        #[test]
-        fn fused_leader_flight_equals_the_sequence(
-            rows in proptest::collection::vec(
-                (-2.0f64..2.0, -1.0f64..2.0, -1.0f64..2.0, -1.0f64..2.0, 0.0f64..0.7), 1..8),
-            decay in 0.0f64..1.0,
-            weights in (0.0f64..3.0, 0.0f64..3.0),
-            draws in (0.0f64..1.0, 0.0f64..1.0),
-        ) {
-            let d = rows.len();
-            let x: Vec<f64> = rows.iter().map(|r| r.1).collect();
-            let xg: Vec<f64> = rows.iter().map(|r| r.2).collect();
-            let xc: Vec<f64> = rows.iter().map(|r| r.3).collect();
-            let upper: Vec<f64> = rows.iter().map(|r| r.4).collect();
-            let lower: Vec<f64> = upper.iter().map(|u| -u).collect();
-            let bounds = Bounds::unit(d).unwrap();
-            let pulls = [
-                Pull { target: &xg, weight: weights.0 },
-                Pull { target: &xc, weight: weights.1 },
-            ];
-            let mut v1: Vec<f64> = rows.iter().map(|r| r.0).collect();
-            let mut v2 = v1.clone();
-            let (mut n1, mut n2) = (vec![0.0; d], vec![0.0; d]);
-            let mut s1 = ScriptedUniforms::new([draws.0, draws.1]);
-            update_velocity(&mut v1, &x, decay, &pulls, RandomDraws::PerPigeon, &mut s1);
-            clamp_velocity(&mut v1, &lower, &upper);
-            advance_position(&x, &v1, &bounds, &mut n1);
-            let mut s2 = ScriptedUniforms::new([draws.0, draws.1]);
-            fly_leader_per_pigeon(&mut v2, &x, decay, &pulls, &mut s2, &lower, &upper, &bounds, &mut n2);
-            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-            proptest::prop_assert_eq!(bits(&v1), bits(&v2));
-            proptest::prop_assert_eq!(bits(&n1), bits(&n2));
-            proptest::prop_assert_eq!(s2.remaining(), 0);
-        }
     }
 }

@@ -2,7 +2,8 @@
 //! spec §1), the tested reference of the pigeon operators.
 
 use loft_core::{
-    rng_from_seed, Bounds, EvaluationCounts, Evaluator, FnProblem, Problem, ProblemError,
+    row, row_mut, Bounds, Budget, Context, EvaluationCounts, Executor, FnProblem, NoopObserver,
+    OptimizeError, PopulationRef, Problem, ProblemError, Schedule, Solver, Step,
 };
 use rand::Rng;
 
@@ -10,7 +11,7 @@ use crate::errors::PioError;
 use crate::operators::{halve_ceiling, landmark_move, update_velocity, weighted_center, Pull};
 use crate::pio_params::{PioParams, ValidPioParams};
 
-/// The result of a PIO run.
+/// The result of [`Pio::minimize`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct PioOutcome {
     /// The best position found, `X_g`.
@@ -27,7 +28,7 @@ pub struct PioOutcome {
 /// Pigeon-inspired optimization for one objective (minimised):
 ///
 /// ```text
-/// X ~ U[X_L, X_U], V ~ U[v_lo, v_hi]; evaluate; X_g = best
+/// X ~ U[X_L, X_U], V ~ U[v_lo, v_hi]; evaluate; X_g = best       (iteration 0)
 /// Nc = 1..=Nc1_max (map and compass, Eq. 1):
 ///     V_i = exp(-R Nc) V_i + rand (X_g - X_i);  X_i = clamp(X_i + V_i)
 ///     evaluate all; X_g = best so far
@@ -38,7 +39,10 @@ pub struct PioOutcome {
 /// ```
 ///
 /// Positions are clamped to the bounds (\[A5\]); velocities are not limited
-/// (PIO has no `V_L`, `V_U`).
+/// (PIO has no `V_L`, `V_U`). As a [`Solver`] every iteration `Nc` above is
+/// one step; the population is the `N_p` pigeons still flying, so the
+/// outcome's first front is the best of them, and [`Pio::minimize`] also
+/// reports the elitist best `X_g`.
 ///
 /// ```
 /// use loft_core::Bounds;
@@ -53,6 +57,52 @@ pub struct PioOutcome {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pio {
     params: ValidPioParams,
+}
+
+/// The state of a PIO run: the pigeons still flying and the elitist best.
+#[derive(Debug, Clone)]
+pub struct PioState {
+    dimension: usize,
+    /// Iterations done.
+    iteration: usize,
+    positions: Vec<f64>,
+    velocities: Vec<f64>,
+    fitness: Vec<f64>,
+    /// Every pigeon is feasible (PIO is unconstrained): zeros for the view.
+    violations: Vec<f64>,
+    /// The elitist global best `X_g` and its fitness.
+    best_position: Vec<f64>,
+    best_value: f64,
+    /// The best fitness after every iteration, the initial one first.
+    history: Vec<f64>,
+}
+
+impl PioState {
+    /// Replaces the best by a strictly better pigeon (the first of equals),
+    /// then records the best value.
+    fn record_best(&mut self) {
+        let d = self.dimension;
+        for (i, &f) in self.fitness.iter().enumerate() {
+            if f < self.best_value {
+                self.best_value = f;
+                self.best_position
+                    .copy_from_slice(row(&self.positions, i, d));
+            }
+        }
+        self.history.push(self.best_value);
+    }
+
+    /// Evaluates every pigeon.
+    fn evaluate_all(&mut self, ctx: &mut Context<'_>) -> Result<(), OptimizeError> {
+        let d = self.dimension;
+        for (i, f) in self.fitness.iter_mut().enumerate() {
+            let mut value = [0.0];
+            ctx.evaluator
+                .evaluate(row(&self.positions, i, d), &mut value, &mut [])?;
+            *f = value[0];
+        }
+        Ok(())
+    }
 }
 
 impl Pio {
@@ -71,11 +121,13 @@ impl Pio {
         &self.params
     }
 
-    /// Minimises `fitness` over `bounds`, deterministically from `seed`.
+    /// Minimises `fitness` over `bounds`, deterministically from `seed`,
+    /// running the whole schedule.
     ///
     /// # Errors
-    /// [`PioError::Evaluation`] for a non-finite fitness value,
-    /// [`PioError::NonPositiveWeight`] for a fitness `<= -ε` in the landmark phase.
+    /// [`PioError::Problem`] for unusable bounds, [`PioError::Run`] for a
+    /// failed run (a non-finite fitness value; a fitness `<= -ε` in the
+    /// landmark phase, which Eq. 2's weights cannot take).
     pub fn minimize<F>(&self, fitness: F, bounds: Bounds, seed: u64) -> Result<PioOutcome, PioError>
     where
         F: Fn(&[f64]) -> f64 + Sync,
@@ -84,158 +136,183 @@ impl Pio {
         self.minimize_problem(&problem, seed)
     }
 
-    /// Minimises a single-objective, unconstrained [`Problem`].
+    /// Minimises a single-objective, unconstrained [`Problem`] (the whole schedule).
     ///
     /// # Errors
-    /// [`PioError::NotSingleObjective`], [`PioError::Problem`] (a constrained
-    /// or malformed problem), and as [`minimize`](Self::minimize).
+    /// As [`minimize`](Self::minimize); a problem with other than one
+    /// objective, or with constraints, is [`PioError::Run`] with
+    /// [`ProblemError::Unsupported`].
     pub fn minimize_problem(
         &self,
         problem: &dyn Problem,
         seed: u64,
     ) -> Result<PioOutcome, PioError> {
-        if problem.objectives() != 1 {
-            return Err(PioError::NotSingleObjective {
-                problem: problem.name().to_string(),
-                objectives: problem.objectives(),
-            });
-        }
-        if problem.constraints() > 0 {
-            return Err(PioError::Problem(ProblemError::Unsupported {
-                optimizer: "pio".to_string(),
-                problem: problem.name().to_string(),
-                reason: "PIO is unconstrained".to_string(),
-            }));
-        }
-        let p = self.params.params();
-        let mut evaluator = Evaluator::new(problem)?;
-        let bounds = problem.bounds();
-        let d = problem.dimension();
-        let n = p.population;
-        let mut rng = rng_from_seed(seed);
-
-        let mut positions = vec![0.0; n * d];
-        let mut velocities = vec![0.0; n * d];
-        let (v_lo, v_hi) = (p.initial_velocity_lower, p.initial_velocity_upper);
-        for (x, v) in positions
-            .chunks_exact_mut(d)
-            .zip(velocities.chunks_exact_mut(d))
-        {
-            bounds.sample_into(&mut rng, x);
-            for v in v.iter_mut() {
-                *v = v_lo + rng.random::<f64>() * (v_hi - v_lo);
-            }
-        }
-        let mut fitness = vec![0.0; n];
-        let mut best = Best::new(d);
-        evaluate_rows(&mut evaluator, &positions, d, &mut fitness)?;
-        best.update(&positions, d, &fitness);
-        let mut history = vec![best.value];
-
-        // Map-and-compass operator, Eq. 1.
-        for nc in 1..=p.map_compass_iterations {
-            let decay = (-p.map_compass_factor * nc as f64).exp();
-            let pulls = [Pull {
-                target: &best.position,
-                weight: 1.0,
-            }];
-            for (x, v) in positions
-                .chunks_exact_mut(d)
-                .zip(velocities.chunks_exact_mut(d))
-            {
-                update_velocity(v, x, decay, &pulls, p.random_draws, &mut rng);
-                for (j, (x, &v)) in x.iter_mut().zip(v.iter()).enumerate() {
-                    *x = bounds.clamp(j, *x + v);
-                }
-            }
-            evaluate_rows(&mut evaluator, &positions, d, &mut fitness)?;
-            best.update(&positions, d, &fitness);
-            history.push(best.value);
-        }
-
-        // Landmark operator, Eq. 2.
-        let landmark_iterations = self.params.total_iterations() - p.map_compass_iterations;
-        let mut kept = n;
-        let mut order: Vec<usize> = Vec::with_capacity(n);
-        let mut sorted = vec![0.0; n * d];
-        let mut weights = Vec::with_capacity(n);
-        let mut center = vec![0.0; d];
-        for _ in 0..landmark_iterations {
-            order.clear();
-            order.extend(0..kept);
-            order.sort_by(|&a, &b| fitness[a].total_cmp(&fitness[b]).then(a.cmp(&b)));
-            kept = halve_ceiling(kept);
-            weights.clear();
-            for (slot, &i) in order[..kept].iter().enumerate() {
-                sorted[slot * d..(slot + 1) * d].copy_from_slice(&positions[i * d..(i + 1) * d]);
-                let w = 1.0 / (fitness[i] + p.weight_epsilon);
-                if !(w.is_finite() && w > 0.0) {
-                    return Err(PioError::NonPositiveWeight {
-                        fitness: fitness[i],
-                    });
-                }
-                weights.push(w);
-            }
-            positions[..kept * d].copy_from_slice(&sorted[..kept * d]);
-            weighted_center(&positions, d, &weights, p.legacy_np_factor, &mut center);
-            for x in positions[..kept * d].chunks_exact_mut(d) {
-                landmark_move(x, &center, bounds, p.random_draws, &mut rng);
-            }
-            evaluate_rows(
-                &mut evaluator,
-                &positions[..kept * d],
-                d,
-                &mut fitness[..kept],
-            )?;
-            best.update(&positions[..kept * d], d, &fitness[..kept]);
-            history.push(best.value);
-        }
-
+        let (outcome, state) = Executor::new(self, problem, Budget::unlimited(), seed)
+            .run_to_state(&mut NoopObserver)?;
         Ok(PioOutcome {
-            best_position: best.position,
-            best_value: best.value,
-            history,
-            evaluations: evaluator.counts(),
+            best_position: state.best_position,
+            best_value: state.best_value,
+            history: state.history,
+            evaluations: outcome.evaluations,
         })
     }
 }
 
-/// The elitist global best `X_g`.
-struct Best {
-    position: Vec<f64>,
-    value: f64,
-}
+impl Solver for Pio {
+    type State = PioState;
 
-impl Best {
-    fn new(dimension: usize) -> Self {
-        Self {
-            position: vec![0.0; dimension],
-            value: f64::INFINITY,
-        }
+    fn name(&self) -> &str {
+        "pio"
     }
 
-    /// Replaces the best by a strictly better row (the first of equals).
-    fn update(&mut self, positions: &[f64], dimension: usize, fitness: &[f64]) {
-        for (i, &f) in fitness.iter().enumerate() {
-            if f < self.value {
-                self.value = f;
-                self.position
-                    .copy_from_slice(&positions[i * dimension..(i + 1) * dimension]);
+    fn initial_evaluations(&self, _: &dyn Problem) -> u64 {
+        self.params.params().population as u64
+    }
+
+    fn schedule(&self, _: &dyn Problem) -> Option<Schedule> {
+        let p = self.params.params();
+        let mut evaluations = (p.population * (1 + p.map_compass_iterations)) as u64;
+        let mut kept = p.population;
+        for _ in p.map_compass_iterations..self.params.total_iterations() {
+            kept = halve_ceiling(kept);
+            evaluations += kept as u64;
+        }
+        Some(Schedule {
+            evaluations,
+            iterations: self.params.total_iterations() as u64,
+            resize_hint: "set `PioParams::map_compass_iterations` and `landmark_iterations`".into(),
+        })
+    }
+
+    fn check_problem(&self, problem: &dyn Problem) -> Result<(), OptimizeError> {
+        let unsupported = |reason: String| {
+            OptimizeError::Problem(ProblemError::Unsupported {
+                optimizer: "pio".into(),
+                problem: problem.name().into(),
+                reason,
+            })
+        };
+        if problem.objective_count() != 1 {
+            return Err(unsupported(format!(
+                "PIO minimises one objective; the problem has {}",
+                problem.objective_count()
+            )));
+        }
+        if problem.constraint_count() > 0 {
+            return Err(unsupported("PIO is unconstrained".into()));
+        }
+        Ok(())
+    }
+
+    fn init(&self, ctx: &mut Context<'_>) -> Result<PioState, OptimizeError> {
+        let p = self.params.params();
+        let problem = ctx.problem();
+        let (d, n) = (problem.dimension(), p.population);
+        let mut state = PioState {
+            dimension: d,
+            iteration: 0,
+            positions: vec![0.0; n * d],
+            velocities: vec![0.0; n * d],
+            fitness: vec![0.0; n],
+            violations: vec![0.0; n],
+            best_position: vec![0.0; d],
+            best_value: f64::INFINITY,
+            history: Vec::new(),
+        };
+        let (v_lo, v_hi) = (p.initial_velocity_lower, p.initial_velocity_upper);
+        for i in 0..n {
+            problem
+                .bounds()
+                .sample_into(&mut ctx.rng, row_mut(&mut state.positions, i, d));
+            for v in row_mut(&mut state.velocities, i, d) {
+                *v = v_lo + ctx.rng.random::<f64>() * (v_hi - v_lo);
             }
         }
+        state.evaluate_all(ctx)?;
+        state.record_best();
+        Ok(state)
     }
-}
 
-fn evaluate_rows(
-    evaluator: &mut Evaluator<'_>,
-    positions: &[f64],
-    dimension: usize,
-    fitness: &mut [f64],
-) -> Result<(), PioError> {
-    let mut value = [0.0];
-    for (x, f) in positions.chunks_exact(dimension).zip(fitness.iter_mut()) {
-        evaluator.evaluate_to(x, &mut value)?;
-        *f = value[0];
+    fn step(&self, state: &mut PioState, ctx: &mut Context<'_>) -> Result<Step, OptimizeError> {
+        let p = self.params.params();
+        let bounds = ctx.problem().bounds();
+        let d = state.dimension;
+        state.iteration += 1;
+        let nc = state.iteration;
+        if nc <= p.map_compass_iterations {
+            // Map-and-compass operator, Eq. 1.
+            let decay = (-p.map_compass_factor * nc as f64).exp();
+            let pulls = [Pull {
+                target: &state.best_position,
+                weight: 1.0,
+            }];
+            for (x, v) in state
+                .positions
+                .chunks_exact_mut(d)
+                .zip(state.velocities.chunks_exact_mut(d))
+            {
+                update_velocity(v, x, decay, &pulls, p.random_draws, &mut ctx.rng);
+                for (j, (x, &v)) in x.iter_mut().zip(v.iter()).enumerate() {
+                    *x = bounds.clamp(j, *x + v);
+                }
+            }
+        } else {
+            // Landmark operator, Eq. 2: the better half keeps flying, towards
+            // its fitness-weighted centre.
+            let n = state.fitness.len();
+            let mut order: Vec<usize> = (0..n).collect();
+            order.sort_by(|&a, &b| {
+                state.fitness[a]
+                    .total_cmp(&state.fitness[b])
+                    .then(a.cmp(&b))
+            });
+            let kept = halve_ceiling(n);
+            let mut positions = Vec::with_capacity(kept * d);
+            let mut weights = Vec::with_capacity(kept);
+            for &i in &order[..kept] {
+                positions.extend_from_slice(row(&state.positions, i, d));
+                let w = 1.0 / (state.fitness[i] + p.weight_epsilon);
+                if !(w.is_finite() && w > 0.0) {
+                    return Err(OptimizeError::Problem(ProblemError::Unsupported {
+                        optimizer: "pio".into(),
+                        problem: ctx.problem().name().into(),
+                        reason: format!(
+                            "the landmark weight W = 1 / (fitness + epsilon) is not positive for \
+                             fitness {} (Eq. 2 needs fitness > -epsilon)",
+                            state.fitness[i]
+                        ),
+                    }));
+                }
+                weights.push(w);
+            }
+            let mut center = vec![0.0; d];
+            weighted_center(&positions, d, &weights, p.legacy_np_factor, &mut center);
+            for x in positions.chunks_exact_mut(d) {
+                landmark_move(x, &center, bounds, p.random_draws, &mut ctx.rng);
+            }
+            state.positions = positions;
+            state.fitness.truncate(kept);
+            state.violations.truncate(kept);
+            state.velocities.truncate(kept * d);
+        }
+        state.evaluate_all(ctx)?;
+        state.record_best();
+        Ok(if nc >= self.params.total_iterations() {
+            Step::Finished
+        } else {
+            Step::Continue
+        })
     }
-    Ok(())
+
+    fn population<'s>(&self, state: &'s PioState) -> PopulationRef<'s> {
+        PopulationRef {
+            dimension: state.dimension,
+            objective_count: 1,
+            constraint_count: 0,
+            decisions: &state.positions,
+            objective_values: &state.fitness,
+            constraint_values: &[],
+            violations: &state.violations,
+        }
+    }
 }

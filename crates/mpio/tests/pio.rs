@@ -2,7 +2,7 @@
 //! as the literature says (monotone best-so-far, convergence on the sphere,
 //! progress on low-dimensional Rastrigin) and the schedule counts are exact.
 
-use loft_core::Bounds;
+use loft_core::{Bounds, EvaluationError, FnProblem, OptimizeError, ProblemError};
 use loft_mpio::{LandmarkSchedule, Pio, PioError, PioParams, RandomDraws};
 
 fn sphere(x: &[f64]) -> f64 {
@@ -128,9 +128,33 @@ fn bad_inputs_are_typed_errors() {
     })
     .unwrap();
     let negative = pio.minimize(|x: &[f64]| x[0] - 10.0, Bounds::unit(1).unwrap(), 1);
-    assert!(matches!(negative, Err(PioError::NonPositiveWeight { .. })));
+    match negative {
+        Err(PioError::Run(OptimizeError::Problem(ProblemError::Unsupported {
+            reason, ..
+        }))) => {
+            assert!(reason.contains("landmark weight"), "{reason}")
+        }
+        other => panic!("{other:?}"),
+    }
     let nan = pio.minimize(|_: &[f64]| f64::NAN, Bounds::unit(1).unwrap(), 1);
-    assert!(matches!(nan, Err(PioError::Evaluation(_))));
+    assert!(matches!(
+        nan,
+        Err(PioError::Run(OptimizeError::Evaluation(
+            EvaluationError::NonFinite { .. }
+        )))
+    ));
+    // Two objectives: PIO solves one.
+    let pair = FnProblem::new("pair", Bounds::unit(1).unwrap(), 2, |x, f| {
+        f[0] = x[0];
+        f[1] = -x[0];
+    })
+    .unwrap();
+    assert!(matches!(
+        pio.minimize_problem(&pair, 1),
+        Err(PioError::Run(OptimizeError::Problem(
+            ProblemError::Unsupported { .. }
+        )))
+    ));
     assert!(matches!(
         Pio::new(PioParams {
             population: 0,

@@ -72,25 +72,25 @@ proptest! {
         let out = BasicMpio::new(params.clone()).unwrap()
             .run(&problem, Budget::unlimited(), seed, &mut views).unwrap();
         prop_assert_eq!(out.evaluations.base, params.base_evaluations());
-        for v in &views.snapshots {
-            for x in v.decisions.chunks(d) {
+        for v in &views.records {
+            for x in v.population.decision_matrix().chunks(d) {
                 prop_assert!(bounds.contains(x), "{:?} outside {:?}", x, bounds);
             }
         }
         prop_assert!(out.population.decision_matrix().chunks(d).all(|x| bounds.contains(x)));
         let step = params.velocity_lower.abs().max(params.velocity_upper.abs());
-        for pair in views.snapshots.windows(2) {
-            let (old, new) = (&pair[0], &pair[1]);
-            let map = survivors(old, 2, params.reduction, false);
-            prop_assert_eq!(map.len(), new.violations.len());
+        for pair in views.records.windows(2) {
+            let (old, new) = (&pair[0].population, &pair[1].population);
+            let map = survivors(old, params.reduction, false);
+            prop_assert_eq!(map.len(), new.len());
             for (k, &i) in map.iter().enumerate() {
                 for j in 0..d {
-                    let moved = (new.decisions[k * d + j] - old.decisions[i * d + j]).abs();
+                    let moved = (new.decision(k)[j] - old.decision(i)[j]).abs();
                     prop_assert!(moved <= step * bounds.width(j) + 1e-12, "moved {}", moved);
                 }
                 prop_assert!(!constrained_dominates(
-                    &old.objective_values[2 * i..2 * i + 2], old.violations[i],
-                    &new.objective_values[2 * k..2 * k + 2], new.violations[k],
+                    old.objectives(i), old.violation(i),
+                    new.objectives(k), new.violation(k),
                 ));
             }
         }
@@ -103,13 +103,12 @@ proptest! {
                                         pattern in prop::collection::vec(prop_oneof![Just(0.0), 0.01f64..3.0], 0..30),
                                         limit in 0usize..25) {
         let mut x = [0.5];
-        let mut f = [0.0];
         let mut resamples = 0;
         let mut evaluated = 0;
         let (cv, made) = recreate_while_infeasible(
-            &mut x, &mut f, first, limit,
+            &mut x, first, limit,
             |_| resamples += 1,
-            |_, _| { let v = pattern.get(evaluated).copied().unwrap_or(1.0); evaluated += 1; Ok::<f64, ()>(v) },
+            |_| { let v = pattern.get(evaluated).copied().unwrap_or(1.0); evaluated += 1; Ok::<f64, ()>(v) },
         ).unwrap();
         prop_assert!(made <= limit);
         prop_assert_eq!(made, resamples);
@@ -160,15 +159,21 @@ fn recreation_and_retention_in_whole_runs() {
                 if limit == 0 {
                     assert_eq!(out.evaluations.recreations, 0);
                 }
-                for pair in views.snapshots.windows(2) {
-                    let (old, new) = (&pair[0], &pair[1]);
-                    for (k, &i) in survivors(old, m, 2, true).iter().enumerate() {
+                for pair in views.records.windows(2) {
+                    let (old, new) = (&pair[0].population, &pair[1].population);
+                    assert_eq!(old.objective_count(), m);
+                    for (k, &i) in survivors(old, 2, true).iter().enumerate() {
                         assert!(!constrained_dominates(
-                            &old.objective_values[m * i..m * i + m],
-                            old.violations[i],
-                            &new.objective_values[m * k..m * k + m],
-                            new.violations[k],
+                            old.objectives(i),
+                            old.violation(i),
+                            new.objectives(k),
+                            new.violation(k),
                         ));
+                        // The constraint values kept are those of the point kept.
+                        assert_eq!(
+                            loft_core::total_violation(new.constraints(k)),
+                            new.violation(k)
+                        );
                     }
                 }
             }

@@ -6,7 +6,7 @@ mod common;
 
 use common::{bnh, survivors, zdt1};
 use loft_core::{
-    Budget, CountingProblem, NoopObserver, OptimizeError, Optimizer, RecordingObserver,
+    Budget, CountingProblem, NoopObserver, OptimizeError, Optimizer, RecordingObserver, Termination,
 };
 use loft_mpio::{BasicMpio, GlobalBestDraw, MpioParams, RandomDraws};
 
@@ -22,20 +22,22 @@ fn table_2_runs_780_base_evaluations_and_ends_with_20_pigeons() {
     assert_eq!(out.evaluations.recreations, 0);
     assert_eq!(problem.count(), 780, "counted from outside");
     assert_eq!(out.population.len(), 20);
-    assert_eq!(out.iterations, 20);
+    // The initial population is iteration 0 (the paper's Nc = 1), then 19 rounds.
+    assert_eq!(out.iterations, 19);
+    assert_eq!(out.termination, Termination::ScheduleComplete);
     // The observer sees Nc = 1..=20 with N = 58, 56, ..., 20 pigeons.
-    assert_eq!(views.snapshots.len(), 20);
+    assert_eq!(views.records.len(), 20);
     let mut evaluations = 0;
-    for (k, v) in views.snapshots.iter().enumerate() {
+    for (k, v) in views.records.iter().enumerate() {
         let n = 58 - 2 * k;
-        assert_eq!(v.iteration, k as u64 + 1);
-        assert_eq!(v.violations.len(), n);
-        assert_eq!(v.decisions.len(), 5 * n);
+        assert_eq!(v.iteration, k as u64);
+        assert_eq!(v.population.len(), n);
+        assert_eq!(v.population.decision_matrix().len(), 5 * n);
         // Round k evaluates the N - N_d pigeons that are not deleted.
         evaluations += if k == 0 { 58 } else { n as u64 };
         assert_eq!(v.evaluations.base, evaluations);
         assert_eq!(v.evaluations.recreations, 0);
-        assert_eq!(v.objectives, 2);
+        assert_eq!(v.population.objective_count(), 2);
     }
     // The first front is non-empty, ascending, and mutually non-dominated.
     let front = &out.first_front;
@@ -98,63 +100,93 @@ fn same_seed_same_outcome_other_seed_other_outcome() {
 fn an_evaluation_cap_stops_mid_round_exactly_at_the_cap() {
     let problem = CountingProblem::new(zdt1(5));
     let mpio = BasicMpio::new(MpioParams::paper()).unwrap();
-    // 58 + 56 = 114 after round 2; the cap of 150 falls in round 3.
+    // 58 + 56 = 114 after round 1; the cap of 150 falls in round 2.
     let mut views = RecordingObserver::default();
     let out = mpio
         .run(&problem, Budget::evaluations(150), 1, &mut views)
         .unwrap();
     assert_eq!(out.evaluations.base, 150);
     assert_eq!(problem.count(), 150);
-    assert_eq!(out.iterations, 3);
+    assert_eq!(out.iterations, 2);
+    assert_eq!(out.termination, Termination::EvaluationBudget);
     // The round in which the budget ran out still deletes its N_d worst.
     assert_eq!(out.population.len(), 54);
-    assert_eq!(views.snapshots.len(), 3);
+    assert_eq!(views.records.len(), 3);
     // Only the first 150 - 114 = 36 survivors (in index order) were updated;
-    // the other 18 keep their state of round 2. The survivors are round 2's
+    // the other 18 keep their state of round 1. The survivors are round 1's
     // pigeons without the two worst of its Pareto sorting scheme.
-    let before = &views.snapshots[1];
-    let survivors = survivors(before, 2, 2, false);
+    let before = &views.records[1].population;
+    let survivors = survivors(before, 2, false);
     assert_eq!(survivors.len(), 54);
-    let row = |v: &[f64], i: usize, w: usize| v[i * w..(i + 1) * w].to_vec();
     let after = &out.population;
     for (k, &i) in survivors.iter().enumerate().skip(36) {
-        assert_eq!(
-            after.decision(k),
-            &row(&before.decisions, i, 5)[..],
-            "row {k}"
-        );
-        assert_eq!(
-            after.objectives(k),
-            &row(&before.objective_values, i, 2)[..]
-        );
+        assert_eq!(after.decision(k), before.decision(i), "row {k}");
+        assert_eq!(after.objectives(k), before.objectives(i));
     }
     // The updated ones moved (greedy retention keeps an old state rarely).
     let moved = survivors[..36]
         .iter()
         .enumerate()
-        .filter(|&(k, &i)| after.decision(k) != &row(&before.decisions, i, 5)[..])
+        .filter(|&(k, &i)| after.decision(k) != before.decision(i))
         .count();
     assert!(moved >= 30, "{moved} of 36 updated pigeons moved");
 }
 
 #[test]
-fn an_iteration_cap_stops_after_that_nc() {
+fn an_iteration_cap_stops_after_that_many_rounds() {
     let problem = zdt1(5);
     let mpio = BasicMpio::new(MpioParams::paper()).unwrap();
     let out = mpio
         .run(&problem, Budget::iterations(5), 1, &mut NoopObserver)
         .unwrap();
     assert_eq!(out.iterations, 5);
-    assert_eq!(out.evaluations.base, 58 + 56 + 54 + 52 + 50);
-    assert_eq!(out.population.len(), 50);
-    // A budget larger than the schedule changes nothing.
-    let long = mpio
-        .run(&problem, Budget::evaluations(10_000), 1, &mut NoopObserver)
+    assert_eq!(out.termination, Termination::IterationBudget);
+    assert_eq!(out.evaluations.base, 58 + 56 + 54 + 52 + 50 + 48);
+    assert_eq!(out.population.len(), 48);
+}
+
+#[test]
+fn a_budget_beyond_the_fixed_schedule_is_refused_naming_for_budget() {
+    let mpio = BasicMpio::new(MpioParams::paper()).unwrap();
+    for budget in [
+        Budget::evaluations(20_000),
+        Budget::iterations(50),
+        Budget::evaluations(781).and_iterations(20),
+    ] {
+        let err = mpio
+            .run(&zdt1(5), budget, 1, &mut NoopObserver)
+            .unwrap_err();
+        match &err {
+            OptimizeError::ScheduleTooShort {
+                schedule_evaluations: 780,
+                schedule_iterations: 19,
+                hint,
+                ..
+            } => assert!(hint.contains("MpioParams::for_budget"), "{hint}"),
+            other => panic!("{budget:?}: {other:?}"),
+        }
+        assert!(err.to_string().contains("780 base evaluations"), "{err}");
+    }
+    // A budget the schedule reaches is exact; its own budget is the schedule.
+    let exact = mpio
+        .run(&zdt1(5), Budget::evaluations(780), 1, &mut NoopObserver)
         .unwrap();
     let own = mpio
-        .run(&problem, Budget::unlimited(), 1, &mut NoopObserver)
+        .run(&zdt1(5), Budget::unlimited(), 1, &mut NoopObserver)
         .unwrap();
-    assert_eq!(long, own);
+    assert_eq!(exact.population, own.population);
+    assert_eq!(exact.termination, Termination::EvaluationBudget);
+    assert_eq!(own.termination, Termination::ScheduleComplete);
+    // Either limit of a budget may be the one the schedule reaches.
+    let either = mpio
+        .run(
+            &zdt1(5),
+            Budget::evaluations(20_000).and_iterations(19),
+            1,
+            &mut NoopObserver,
+        )
+        .unwrap();
+    assert_eq!(either.population, own.population);
 }
 
 #[test]
@@ -174,17 +206,29 @@ fn a_budget_below_the_initial_population_is_a_typed_error() {
 }
 
 #[test]
-fn a_schedule_fitted_to_a_budget_spends_it() {
+fn a_schedule_fitted_to_a_budget_spends_it_exactly() {
     let params = MpioParams::for_budget(2_000, 30).unwrap();
     let problem = CountingProblem::new(bnh());
-    let out = BasicMpio::new(params.clone())
-        .unwrap()
-        .run(&problem, Budget::evaluations(2_000), 2, &mut NoopObserver)
+    let mpio = BasicMpio::new(params.clone()).unwrap();
+    let out = mpio
+        .run(
+            &problem,
+            Budget::evaluations(params.base_evaluations()),
+            2,
+            &mut NoopObserver,
+        )
         .unwrap();
     assert_eq!(out.evaluations.base, params.base_evaluations());
     assert!(out.evaluations.base <= 2_000);
     assert_eq!(out.population.len(), 30);
     assert_eq!(problem.count(), out.evaluations.total());
+    // The requested 2,000 itself is more than the fitted schedule performs.
+    if params.base_evaluations() < 2_000 {
+        assert!(matches!(
+            mpio.run(&problem, Budget::evaluations(2_000), 2, &mut NoopObserver),
+            Err(OptimizeError::ScheduleTooShort { .. })
+        ));
+    }
 }
 
 /// Six pigeons, three rounds, one deleted per round: 6 + 5 + 4 evaluations.
@@ -224,40 +268,7 @@ const PINNED: [f64; 8] = [
 ];
 
 #[test]
-fn the_reused_workspace_carries_nothing_between_runs() {
-    use loft_mpio::engine::{run_schedule_in, AllLeaders, Workspace};
-    let big = zdt1(30);
-    let small = bnh();
-    let params = MpioParams::paper().check().unwrap();
-    let first = BasicMpio::new(MpioParams::paper())
-        .unwrap()
-        .run(&big, Budget::unlimited(), 3, &mut NoopObserver)
-        .unwrap();
-    let _ = BasicMpio::new(MpioParams::paper())
-        .unwrap()
-        .run(&small, Budget::unlimited(), 4, &mut NoopObserver)
-        .unwrap();
-    let again = BasicMpio::new(MpioParams::paper())
-        .unwrap()
-        .run(&big, Budget::unlimited(), 3, &mut NoopObserver)
-        .unwrap();
-    assert_eq!(first, again);
-    let fresh = run_schedule_in(
-        &mut Workspace::new(),
-        "mpio",
-        &params,
-        &AllLeaders,
-        &big,
-        Budget::unlimited(),
-        3,
-        &mut NoopObserver,
-    )
-    .unwrap();
-    assert_eq!(first, fresh);
-}
-
-#[test]
-fn a_problem_that_itself_runs_mpio_gets_its_own_workspace() {
+fn a_problem_may_itself_run_mpio() {
     use loft_core::{Bounds, FnProblem};
     let inner = BasicMpio::new(MpioParams {
         population: 4,

@@ -5,7 +5,7 @@
 use std::sync::Mutex;
 
 use loft_core::{
-    Bounds, Evaluation, EvaluationError, FnProblem, FnProblemWithConstraints, Problem, Snapshot,
+    Bounds, Evaluation, EvaluationError, FnProblem, FnProblemWithConstraints, Population, Problem,
 };
 use loft_pareto::{pareto_order, ObjectiveMatrix};
 
@@ -69,13 +69,13 @@ impl<P: Problem> Problem for Logged<P> {
         self.inner.dimension()
     }
     fn objective_count(&self) -> usize {
-        self.inner.objectives()
+        self.inner.objective_count()
     }
     fn bounds(&self) -> &Bounds {
         self.inner.bounds()
     }
     fn constraint_count(&self) -> usize {
-        self.inner.constraints()
+        self.inner.constraint_count()
     }
     fn evaluate(&self, x: &[f64], out: &mut Evaluation) -> Result<(), EvaluationError> {
         self.inner.evaluate(x, out)?;
@@ -110,17 +110,12 @@ pub fn parse_evaluation_log(log: &[f64], initial: usize, limit: usize) -> (u64, 
 /// For consecutive views, the index in the previous view of each pigeon of
 /// the next one: the survivors (ranks <= n - N_d on the previous view's
 /// Pareto sorting scheme) in index order.
-pub fn survivors(
-    previous: &Snapshot,
-    objectives: usize,
-    reduction: usize,
-    constrained: bool,
-) -> Vec<usize> {
+pub fn survivors(previous: &Population, reduction: usize, constrained: bool) -> Vec<usize> {
     let order = pareto_order(
-        ObjectiveMatrix::new(&previous.objective_values, objectives).unwrap(),
-        constrained.then_some(previous.violations.as_slice()),
+        ObjectiveMatrix::new(previous.objective_matrix(), previous.objective_count()).unwrap(),
+        constrained.then_some(previous.violations()),
     )
     .unwrap();
-    let n = previous.violations.len();
+    let n = previous.len();
     (0..n).filter(|&i| order.rank[i] <= n - reduction).collect()
 }
