@@ -209,11 +209,15 @@ mod tests {
         /// velocity changes by `u dt` (to first order).
         #[test]
         fn a_commanded_acceleration_is_obtained(
-            // Speeds for which V_c = V + τ_v u·e_ψ stays inside [V_min, V_max].
+            // Mostly speeds for which V_c = V + τ_v u·e_ψ stays inside
+            // [V_min, V_max]; the few others are skipped below.
             v in 7.5f64..12.5, psi in -3.0f64..3.0,
             u1 in -2.0f64..2.0, u2 in -2.0f64..2.0, u3 in -2.0f64..2.0,
         ) {
             let model = ModelParams::paper();
+            // The commanded speed must not be clamped, or the acceleration is not obtained.
+            let along = u1 * psi.cos() + u2 * psi.sin();
+            prop_assume!((model.v_min..=model.v_max).contains(&(v + model.tau_v * along)));
             let control = ControlParams { u_lim: 0.0, speed_tolerance: 0.0, yaw_tolerance: 0.0 };
             let s = UavState::new(0.0, 0.0, 50.0, v, psi, 0.0);
             let c = autopilot_commands(&s, [u1, u2, u3], &model, &control, 10.0, 0.0);
