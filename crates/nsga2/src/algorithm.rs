@@ -1,48 +1,44 @@
-//! The NSGA-II generation loop (Deb et al. 2002, spec §5.1) behind
-//! [`loft_core::Optimizer`].
+//! The NSGA-II generation loop (Deb et al. 2002, spec §5.1) as a
+//! [`Solver`]: the initial population is iteration 0, every generation one
+//! step.
 
 use loft_core::{
-    copy_row, rng_from_seed, Bounds, Budget, EvaluationError, Evaluator, IterationView, Observer,
-    OptimizeError, Outcome, Population, Problem, ProblemError,
+    refused_as_none, row, row_mut, Bounds, Context, EvaluationError, Evaluator, LoftRng,
+    NonFinitePolicy, OptimizeError, PopulationRef, Problem, ProblemError, Schedule, Solver, Step,
 };
 use loft_pareto::{ObjectiveMatrix, ParetoError, SortAlgorithm};
 use rand::Rng;
 
-use crate::errors::Nsga2Error;
+use crate::error::Nsga2Error;
 use crate::operators::{
     polynomial_mutation_bounded_indexed, polynomial_mutation_unscaled, sbx_bounded_indexed,
     sbx_unbounded, DistributionIndex,
 };
 use crate::params::{Nsga2Flavor, Nsga2Params, ValidNsga2Params};
 use crate::selection::{
-    deb_tournament, for_each_deb_pair, seshadri_tournament_selection, two_permutations,
+    deb_contests, deb_tournament, seshadri_tournament_selection, two_permutations, RankedPopulation,
 };
-use crate::workspace::{with_workspace, Workspace};
+use crate::survival::Survival;
 
 /// How many times Seshadri's crossover re-draws the second parent while it is
 /// identical to the first (the MATLAB loop is unbounded; spec §5.5 asks for a cap).
 pub const SESHADRI_PARENT_REDRAWS: usize = 20;
 
-/// NSGA-II, usable on any [`Problem`] through the [`Optimizer`](loft_core::Optimizer) trait
-/// (name `"nsga2"`).
+/// NSGA-II, a [`Solver`] (name `"nsga2"`) and therefore an
+/// [`Optimizer`](loft_core::Optimizer).
 ///
-/// One run: `Num` uniform random individuals are evaluated and ranked; then
-/// every generation makes children (Deb or Seshadri flavour, see
+/// Iteration 0 evaluates `Num` uniform random individuals and ranks them;
+/// every generation then makes children (Deb or Seshadri flavour, see
 /// [`Nsga2Flavor`]), evaluates them, and keeps the best `Num` of parents ∪
 /// children by constrained fronts and crowding distance. Every evaluation,
-/// the initial population's included (\[A36\]), goes through one
-/// [`Evaluator`], and the run stops when the [`Budget`] or the parameters'
-/// `max_generations` is reached. If the evaluation budget runs out inside a
-/// generation, only the children that fit are evaluated (the first ones in
-/// generation order); the others are discarded before survival, so the
-/// evaluation count equals the budget exactly.
-///
-/// The observer is called after every generation (not after the initial
-/// population), and the result is the final population with its constrained
-/// first front. A run is a deterministic function of `(problem, budget, seed)`.
+/// the initial population's included (\[A36\]), counts against the
+/// [`Budget`](loft_core::Budget), which is exact: when the evaluator refuses
+/// a child, the generation ends there and the children evaluated so far take
+/// part in survival. NSGA-II runs until the budget stops it, or for
+/// `max_generations` generations if its parameters set them.
 ///
 /// ```
-/// use loft_core::{Bounds, Budget, FnProblem, NoopObserver, Optimizer};
+/// use loft_core::{Bounds, Budget, FnProblem, NoopObserver, Optimizer, Termination};
 /// use loft_nsga2::{Nsga2, Nsga2Params};
 ///
 /// // Schaffer N.1: minimise x² and (x − 2)²; the Pareto set is [0, 2].
@@ -54,16 +50,13 @@ pub const SESHADRI_PARENT_REDRAWS: usize = 20;
 /// let outcome = nsga2.run(&problem, Budget::evaluations(1_000), 42, &mut NoopObserver)?;
 /// assert_eq!(outcome.evaluations.base, 1_000);
 /// assert_eq!(outcome.iterations, 49); // (1000 − 20) / 20 generations
+/// assert_eq!(outcome.termination, Termination::EvaluationBudget);
 /// for &i in &outcome.first_front {
 ///     let x = outcome.population.decision(i)[0];
 ///     assert!((-0.05..=2.05).contains(&x));
 /// }
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-///
-/// Successive runs on one thread reuse their buffers (one workspace per
-/// thread; a run nested inside a problem or an observer gets a fresh one), so
-/// a repeated small run allocates only its result; reuse never changes a result.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Nsga2 {
     params: ValidNsga2Params,
@@ -118,306 +111,376 @@ impl Nsga2 {
     }
 }
 
-impl loft_core::Optimizer for Nsga2 {
+impl Solver for Nsga2 {
+    type State = Nsga2State;
+
     fn name(&self) -> &str {
         "nsga2"
     }
 
-    fn run(
-        &self,
-        problem: &dyn Problem,
-        budget: Budget,
-        seed: u64,
-        observer: &mut dyn Observer,
-    ) -> Result<Outcome, OptimizeError> {
-        with_workspace(|workspace| {
-            Run::new(self, problem, budget, workspace).and_then(|run| run.execute(seed, observer))
-        })
+    fn non_finite_policy(&self) -> NonFinitePolicy {
+        self.params.non_finite()
     }
-}
 
-/// Everything one run needs: the problem's evaluator and shape, the budget,
-/// and this thread's workspace.
-struct Run<'a> {
-    params: &'a ValidNsga2Params,
-    evaluator: Evaluator<'a>,
-    bounds: &'a Bounds,
-    budget: Budget,
-    generation_cap: Option<u64>,
-    population: usize,
-    dimension: usize,
-    objectives: usize,
-    max_offspring: usize,
-    /// The powers of `η_c` and `η_m` the Deb operators need, once per run.
-    crossover_index: DistributionIndex,
-    mutation_index: DistributionIndex,
-    workspace: &'a mut Workspace,
-}
+    /// The initial population, `Num`.
+    fn initial_evaluations(&self, _problem: &dyn Problem) -> u64 {
+        self.params.population() as u64
+    }
 
-impl<'a> Run<'a> {
-    fn new(
-        nsga2: &'a Nsga2,
-        problem: &'a dyn Problem,
-        budget: Budget,
-        workspace: &'a mut Workspace,
-    ) -> Result<Self, OptimizeError> {
-        let params = &nsga2.params;
-        let evaluator = Evaluator::new(problem)?.with_policy(params.non_finite());
-        let population = params.population();
-        let generation_cap = match (budget.max_iterations, params.max_generations()) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        };
-        if budget.max_evaluations.is_none() && generation_cap.is_none() {
-            return Err(OptimizeError::UnboundedBudget {
-                optimizer: "nsga2".to_string(),
-            });
-        }
-        if let Some(given) = budget.max_evaluations {
-            if given < population as u64 {
-                return Err(OptimizeError::BudgetTooSmall {
-                    optimizer: "nsga2".to_string(),
-                    needed: population as u64,
-                    given,
-                });
-            }
-        }
-        let (dimension, objectives) = (problem.dimension(), problem.objectives());
-        let sort_algorithm = nsga2.sort_algorithm;
-        if !sort_algorithm.supports(objectives) {
-            return Err(OptimizeError::Problem(ProblemError::Unsupported {
-                optimizer: "nsga2".to_string(),
-                problem: problem.name().to_string(),
-                reason: format!(
-                    "the sorting algorithm {sort_algorithm:?} cannot sort {objectives} objectives"
-                ),
-            }));
-        }
-        workspace.prepare(params, dimension, objectives, sort_algorithm);
-        Ok(Self {
-            params,
-            evaluator,
-            bounds: problem.bounds(),
-            budget,
-            generation_cap,
-            population,
-            dimension,
-            objectives,
-            max_offspring: params.max_offspring(),
-            crossover_index: DistributionIndex::new(params.crossover_eta()),
-            mutation_index: DistributionIndex::new(params.mutation_eta()),
-            workspace,
+    /// `None` (the budget decides) unless the parameters set
+    /// `max_generations`. The Seshadri flavour makes between `Spool` and
+    /// `2·Spool` children a generation, so its schedule's evaluations are
+    /// the fewest it can make (`Spool` per generation): a budget up to that
+    /// is reached, whatever the draws.
+    fn schedule(&self, _problem: &dyn Problem) -> Option<Schedule> {
+        let generations = self.params.max_generations()?;
+        let children = generations.saturating_mul(self.params.min_offspring() as u64);
+        Some(Schedule {
+            evaluations: children.saturating_add(self.params.population() as u64),
+            iterations: generations,
+            resize_hint: "raise `Nsga2Params::max_generations`, or set it to `None` so that \
+                          the budget alone ends the run"
+                .to_string(),
         })
     }
 
-    fn execute(mut self, seed: u64, observer: &mut dyn Observer) -> Result<Outcome, OptimizeError> {
-        let mut rng = rng_from_seed(seed);
-        let (n, d) = (self.population, self.dimension);
+    fn check_problem(&self, problem: &dyn Problem) -> Result<(), OptimizeError> {
+        let (algorithm, objectives) = (self.sort_algorithm, problem.objective_count());
+        if algorithm.supports(objectives) {
+            return Ok(());
+        }
+        Err(OptimizeError::Problem(ProblemError::Unsupported {
+            optimizer: "nsga2".to_string(),
+            problem: problem.name().to_string(),
+            reason: format!(
+                "the sorting algorithm {algorithm:?} cannot sort {objectives} objectives"
+            ),
+        }))
+    }
+
+    /// `Num` uniform random individuals, evaluated and ranked.
+    fn init(&self, ctx: &mut Context<'_>) -> Result<Nsga2State, OptimizeError> {
+        let problem = ctx.problem();
+        let mut state = Nsga2State::new(&self.params, problem, self.sort_algorithm);
+        let (n, d) = (state.population, state.dimension);
         for i in 0..n {
-            self.bounds.sample_into(
-                &mut rng,
-                &mut self.workspace.current.decisions[i * d..(i + 1) * d],
-            );
-            self.evaluate_row(i)?;
+            let x = row_mut(&mut state.members.decisions, i, d);
+            problem.bounds().sample_into(&mut ctx.rng, x);
+            // The executor checked that the budget covers the initial population.
+            state.evaluate(i, &mut ctx.evaluator)?;
         }
-        self.survive(n)?;
-        let mut generations: u64 = 0;
-        loop {
-            if self.generation_cap.is_some_and(|cap| generations >= cap) {
+        state.survive(n)?;
+        Ok(state)
+    }
+
+    /// One generation: children, their evaluation (until the budget refuses
+    /// one), survival.
+    fn step(&self, state: &mut Nsga2State, ctx: &mut Context<'_>) -> Result<Step, OptimizeError> {
+        let bounds = ctx.problem().bounds();
+        let made = match self.params.flavor() {
+            Nsga2Flavor::Deb => self.deb_children(state, bounds, &mut ctx.rng),
+            Nsga2Flavor::Seshadri { .. } => self.seshadri_children(state, bounds, &mut ctx.rng),
+        };
+        let n = state.population;
+        let mut evaluated = 0;
+        while evaluated < made {
+            let result = state.evaluate(n + evaluated, &mut ctx.evaluator);
+            if refused_as_none(result)?.is_none() {
                 break;
             }
-            let limit = match self.budget.remaining_evaluations(self.evaluator.counts()) {
-                Some(0) => break,
-                Some(remaining) => remaining.min(self.max_offspring as u64) as usize,
-                None => self.max_offspring,
-            };
-            let made = match self.params.flavor() {
-                Nsga2Flavor::Deb => self.deb_offspring(limit, &mut rng),
-                Nsga2Flavor::Seshadri => self.seshadri_offspring(limit, &mut rng),
-            };
-            let children = made.min(limit);
-            for c in 0..children {
-                self.evaluate_row(n + c)?;
-            }
-            self.survive(n + children)?;
-            generations += 1;
-            observer.observe(&IterationView {
-                iteration: generations,
-                evaluations: self.evaluator.counts(),
-                dimension: d,
-                objectives: self.objectives,
-                decisions: &self.workspace.current.decisions[..n * d],
-                objective_values: &self.workspace.current.objective_values[..n * self.objectives],
-                violations: &self.workspace.current.violations[..n],
-            });
+            evaluated += 1;
         }
-        Ok(self.into_outcome(generations))
+        state.survive(n + evaluated)?;
+        state.generations += 1;
+        let finished = self
+            .params
+            .max_generations()
+            .is_some_and(|cap| state.generations >= cap);
+        Ok(if finished {
+            Step::Finished
+        } else {
+            Step::Continue
+        })
     }
 
-    /// Evaluates row `row` of the current generation, straight into its
-    /// objective row.
-    fn evaluate_row(&mut self, row: usize) -> Result<(), OptimizeError> {
-        let (d, m) = (self.dimension, self.objectives);
-        let g = &mut self.workspace.current;
-        let violation = self.evaluator.evaluate_to(
-            &g.decisions[row * d..(row + 1) * d],
-            &mut g.objective_values[row * m..(row + 1) * m],
-        )?;
-        // A sum of finite constraint values can overflow to +∞; it is the worst
-        // violation either way, and the sort needs finite values.
-        g.violations[row] = violation.min(f64::MAX);
-        Ok(())
-    }
-
-    /// Keeps the best `Num` of the first `count` rows, moving them (best
-    /// first, [LN14]) into rows `0..Num` with their ranks and crowding distances.
-    fn survive(&mut self, count: usize) -> Result<(), OptimizeError> {
-        let (n, d, m) = (self.population, self.dimension, self.objectives);
-        let problem = self.evaluator.problem().name();
-        let matrix = ObjectiveMatrix::new(&self.workspace.current.objective_values[..count * m], m)
-            .map_err(|e| internal_error(problem, e))?;
-        self.workspace
-            .survival
-            .select(matrix, &self.workspace.current.violations[..count], n)
-            .map_err(|e| internal_error(problem, e))?;
-        let ws = &mut *self.workspace;
-        let (from, to, survival) = (&ws.current, &mut ws.next, &ws.survival);
-        for (i, &s) in survival.selected().iter().enumerate() {
-            copy_row(
-                &mut to.decisions[i * d..(i + 1) * d],
-                &from.decisions[s * d..(s + 1) * d],
-            );
-            copy_row(
-                &mut to.objective_values[i * m..(i + 1) * m],
-                &from.objective_values[s * m..(s + 1) * m],
-            );
-            to.violations[i] = from.violations[s];
-            to.rank[i] = survival.rank(s);
-            to.crowding[i] = survival.crowding(s);
+    fn population<'s>(&self, state: &'s Nsga2State) -> PopulationRef<'s> {
+        let (n, m) = (state.population, &state.members);
+        PopulationRef {
+            dimension: state.dimension,
+            objective_count: state.objective_count,
+            constraint_count: state.constraint_count,
+            decisions: &m.decisions[..n * state.dimension],
+            objective_values: &m.objective_values[..n * state.objective_count],
+            constraint_values: &m.constraint_values[..n * state.constraint_count],
+            violations: &m.violations[..n],
         }
-        std::mem::swap(&mut ws.current, &mut ws.next);
-        Ok(())
     }
+}
 
-    /// Deb's `selection` + `mutation_pop` (spec §5.4): `Num` children in rows
-    /// `Num..2·Num`; only the first `limit` are mutated (the rest will be
-    /// discarded unevaluated). Returns `Num`.
-    fn deb_offspring<R: Rng + ?Sized>(&mut self, limit: usize, rng: &mut R) -> usize {
-        let (n, d, m) = (self.population, self.dimension, self.objectives);
-        let (eta_c, p_c) = (&self.crossover_index, self.params.crossover_probability());
-        let bounds = self.bounds;
-        two_permutations(
-            &mut self.workspace.scratch_a,
-            &mut self.workspace.scratch_b,
-            rng,
-        );
-        let (ranked, parents, children) = self.workspace.current.breeding_view(n, d, m);
-        let mut state = (rng, children);
-        for_each_deb_pair(
-            &self.workspace.scratch_a,
-            &self.workspace.scratch_b,
-            &mut state,
-            |(rng, _), a, b| deb_tournament(ranked, a, b, *rng),
-            |(rng, children), pair, p1, p2| {
-                let (c1, c2) = children[2 * pair * d..(2 * pair + 2) * d].split_at_mut(d);
-                sbx_bounded_indexed(
-                    &parents[p1 * d..(p1 + 1) * d],
-                    &parents[p2 * d..(p2 + 1) * d],
-                    bounds,
-                    eta_c,
-                    p_c,
-                    c1,
-                    c2,
-                    *rng,
-                );
-            },
-        );
-        let (rng, children) = state;
-        let (eta_m, p_m) = (
-            &self.mutation_index,
-            self.params.mutation_probability_for(d),
-        );
-        for child in children.chunks_exact_mut(d).take(limit) {
-            polynomial_mutation_bounded_indexed(child, bounds, eta_m, p_m, rng);
+/// Breeding: the two flavours' mating selection and variation.
+impl Nsga2 {
+    /// Deb's `selection` + `mutation_pop` (spec §5.4, \[LN3\]): per parent
+    /// pair two tournaments, then bounded SBX into the pair's two children;
+    /// then the bounded mutation of every child. Returns `Num`.
+    fn deb_children(&self, state: &mut Nsga2State, bounds: &Bounds, rng: &mut LoftRng) -> usize {
+        let (n, d) = (state.population, state.dimension);
+        let eta_c = DistributionIndex::new(self.params.crossover_eta());
+        let eta_m = DistributionIndex::new(self.params.mutation_eta());
+        let p_c = self.params.crossover_probability();
+        let p_m = self.params.mutation_probability_for(d);
+        let Breeding {
+            ranked,
+            parents,
+            children,
+            scratch: [a1, a2],
+        } = state.breeding();
+        two_permutations(a1, a2, rng);
+        let children = &mut children[..n * d];
+        for (pair, [(a, b), (c, e)]) in deb_contests(a1, a2).enumerate() {
+            let p1 = deb_tournament(ranked, a, b, rng);
+            let p2 = deb_tournament(ranked, c, e, rng);
+            let (c1, c2) = children[2 * pair * d..(2 * pair + 2) * d].split_at_mut(d);
+            let (p1, p2) = (row(parents, p1, d), row(parents, p2, d));
+            sbx_bounded_indexed(p1, p2, bounds, &eta_c, p_c, c1, c2, rng);
+        }
+        for child in children.chunks_exact_mut(d) {
+            polynomial_mutation_bounded_indexed(child, bounds, &eta_m, p_m, rng);
         }
         n
     }
 
-    /// Seshadri's `tournament_selection` + `genetic_operator` (spec §5.5):
-    /// children in rows `Num..`, made slot by slot until the pool is used up or
-    /// `limit` children exist. Returns the number made (at most `limit + 1`).
-    fn seshadri_offspring<R: Rng + ?Sized>(&mut self, limit: usize, rng: &mut R) -> usize {
-        let (n, d, m) = (self.population, self.dimension, self.objectives);
+    /// Seshadri's `tournament_selection` + `genetic_operator` (spec §5.5,
+    /// \[LN8\]): the mating pool, then per pool slot either two children by
+    /// unbounded SBX of two pool members or one by unscaled mutation of one.
+    /// Returns the number of children made (`Spool..=2·Spool`).
+    fn seshadri_children(
+        &self,
+        state: &mut Nsga2State,
+        bounds: &Bounds,
+        rng: &mut LoftRng,
+    ) -> usize {
+        let d = state.dimension;
         let (eta_c, eta_m) = (self.params.crossover_eta(), self.params.mutation_eta());
         let p_c = self.params.crossover_probability();
-        let bounds = self.bounds;
-        let (ranked, parents, children) = self.workspace.current.breeding_view(n, d, m);
-        let pool = &mut self.workspace.scratch_a;
-        seshadri_tournament_selection(ranked, pool, &mut self.workspace.scratch_b, rng);
-        let row = |i: usize| i * d..(i + 1) * d;
+        let Breeding {
+            ranked,
+            parents,
+            children,
+            scratch: [pool, candidates],
+        } = state.breeding();
+        seshadri_tournament_selection(ranked, pool, candidates, rng);
         let mut made = 0;
         for _ in 0..pool.len() {
-            if made >= limit {
-                break;
-            }
             if rng.random::<f64>() < p_c {
                 let first = pool[rng.random_range(0..pool.len())];
                 let mut second = pool[rng.random_range(0..pool.len())];
                 let mut redraws = 0;
                 while redraws < SESHADRI_PARENT_REDRAWS
-                    && parents[row(first)] == parents[row(second)]
+                    && row(parents, first, d) == row(parents, second, d)
                 {
                     second = pool[rng.random_range(0..pool.len())];
                     redraws += 1;
                 }
                 let (c1, c2) = children[made * d..(made + 2) * d].split_at_mut(d);
-                sbx_unbounded(
-                    &parents[row(first)],
-                    &parents[row(second)],
-                    bounds,
-                    eta_c,
-                    c1,
-                    c2,
-                    rng,
-                );
+                let (p1, p2) = (row(parents, first, d), row(parents, second, d));
+                sbx_unbounded(p1, p2, bounds, eta_c, c1, c2, rng);
                 made += 2;
             } else {
                 let parent = pool[rng.random_range(0..pool.len())];
-                let child = &mut children[row(made)];
-                child.copy_from_slice(&parents[row(parent)]);
+                let child = row_mut(children, made, d);
+                child.copy_from_slice(row(parents, parent, d));
                 polynomial_mutation_unscaled(child, bounds, eta_m, rng);
                 made += 1;
             }
         }
         made
     }
+}
 
-    /// The result: a copy of the final parents (the buffers stay in the workspace).
-    fn into_outcome(self, generations: u64) -> Outcome {
-        let (n, d, m) = (self.population, self.dimension, self.objectives);
-        let g = &self.workspace.current;
-        let first_front_len = g.rank.iter().take_while(|&&r| r == 0).count();
-        Outcome {
-            population: Population::from_parts(
-                d,
-                m,
-                g.decisions[..n * d].to_vec(),
-                g.objective_values[..n * m].to_vec(),
-                g.violations[..n].to_vec(),
-            )
-            .expect("the generation buffers are sized for the population"),
-            first_front: (0..first_front_len).collect(),
-            evaluations: self.evaluator.counts(),
-            iterations: generations,
+/// Members stored row-major: decisions, objective values, constraint values
+/// `g_k` and total violations.
+#[derive(Debug, Clone)]
+struct Members {
+    decisions: Vec<f64>,
+    objective_values: Vec<f64>,
+    constraint_values: Vec<f64>,
+    violations: Vec<f64>,
+}
+
+impl Members {
+    /// `rows` zeroed rows (every row is written before it is read).
+    fn new(rows: usize, dimension: usize, objectives: usize, constraints: usize) -> Self {
+        Self {
+            decisions: vec![0.0; rows * dimension],
+            objective_values: vec![0.0; rows * objectives],
+            constraint_values: vec![0.0; rows * constraints],
+            violations: vec![0.0; rows],
         }
     }
 }
 
-/// A sorting failure after the evaluator's checks: cannot happen for
-/// evaluator-checked values; reported (never a panic) if it does.
-fn internal_error(problem: &str, error: ParetoError) -> OptimizeError {
-    OptimizeError::Evaluation(EvaluationError::Failed {
-        problem: problem.to_string(),
-        message: format!("nsga2 could not sort the evaluated population: {error}"),
-    })
+/// The state of an NSGA-II run between generations (see [`Solver::State`]):
+/// the generation's buffers, allocated once per run. It is seen through
+/// [`Solver::population`]: the `Num` parents, best first, each with its
+/// decisions, objective values, constraint values `g_k` and total violation.
+///
+/// ```
+/// use loft_core::{Bounds, Budget, FnProblemWithConstraints, Optimizer, RecordingObserver};
+/// use loft_nsga2::{Nsga2, Nsga2Params};
+///
+/// // Minimise (x, y) subject to x + y >= 1, that is g = 1 - x - y <= 0.
+/// let problem = FnProblemWithConstraints::new("half-plane", Bounds::unit(2)?, 2, 1, |x, f, g| {
+///     f.copy_from_slice(x);
+///     g[0] = 1.0 - x[0] - x[1];
+/// })?;
+/// let mut observer = RecordingObserver::default();
+/// let nsga2 = Nsga2::new(Nsga2Params::new().population(10))?;
+/// nsga2.run(&problem, Budget::iterations(3), 7, &mut observer)?;
+/// // Iterations 0 (the initial population) to 3, each member with its g_k.
+/// assert_eq!(observer.records.len(), 4);
+/// let initial = &observer.records[0].population;
+/// for i in 0..initial.len() {
+///     let x = initial.decision(i);
+///     assert_eq!(initial.constraints(i), &[1.0 - x[0] - x[1]]);
+/// }
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Nsga2State {
+    population: usize,
+    dimension: usize,
+    objective_count: usize,
+    constraint_count: usize,
+    /// The parents in rows `0..Num`, best first (\[LN14\]); the children of
+    /// the generation being made in the rows after them.
+    members: Members,
+    /// Where survival writes the next parents (then swapped with `members`,
+    /// so it has as many rows).
+    next: Members,
+    /// Front rank (0 = first) and crowding distance of each parent, as
+    /// survival computed them on parents ∪ children (\[LN6\]).
+    rank: Vec<usize>,
+    crowding: Vec<f64>,
+    survival: Survival,
+    /// Deb: the two permutations of `tourselect.c`; Seshadri: the mating
+    /// pool and one tournament's candidates.
+    scratch: [Vec<usize>; 2],
+    /// Generations completed.
+    generations: u64,
+}
+
+impl Nsga2State {
+    fn new(params: &ValidNsga2Params, problem: &dyn Problem, algorithm: SortAlgorithm) -> Self {
+        let n = params.population();
+        let (d, m, k) = (
+            problem.dimension(),
+            problem.objective_count(),
+            problem.constraint_count(),
+        );
+        let scratch = match params.flavor() {
+            Nsga2Flavor::Deb => [vec![0; n], vec![0; n]],
+            Nsga2Flavor::Seshadri { .. } => [
+                vec![0; params.mating_pool()],
+                vec![0; params.tournament_size()],
+            ],
+        };
+        Self {
+            population: n,
+            dimension: d,
+            objective_count: m,
+            constraint_count: k,
+            members: Members::new(n + params.max_offspring(), d, m, k),
+            next: Members::new(n + params.max_offspring(), d, m, k),
+            rank: vec![0; n],
+            crowding: vec![0.0; n],
+            survival: Survival::new(algorithm),
+            scratch,
+            generations: 0,
+        }
+    }
+
+    /// What breeding reads and writes, borrowed at once.
+    fn breeding(&mut self) -> Breeding<'_> {
+        let (n, d, m) = (self.population, self.dimension, self.objective_count);
+        let (parents, children) = self.members.decisions.split_at_mut(n * d);
+        Breeding {
+            ranked: RankedPopulation {
+                objectives: m,
+                objective_values: &self.members.objective_values[..n * m],
+                violations: &self.members.violations[..n],
+                rank: &self.rank,
+                crowding: &self.crowding,
+            },
+            parents,
+            children,
+            scratch: &mut self.scratch,
+        }
+    }
+
+    /// Evaluates member `i` into its rows; returns its violation.
+    fn evaluate(
+        &mut self,
+        i: usize,
+        evaluator: &mut Evaluator<'_>,
+    ) -> Result<f64, EvaluationError> {
+        let m = &mut self.members;
+        let violation = evaluator.evaluate(
+            row(&m.decisions, i, self.dimension),
+            row_mut(&mut m.objective_values, i, self.objective_count),
+            row_mut(&mut m.constraint_values, i, self.constraint_count),
+        )?;
+        // A sum of finite constraint values can overflow to +∞; it is the
+        // worst violation either way, and the sort needs finite values.
+        m.violations[i] = violation.min(f64::MAX);
+        Ok(m.violations[i])
+    }
+
+    /// Keeps the best `Num` of the first `count` members, moving them (best
+    /// first, \[LN14\]) into rows `0..Num` with their ranks and crowding
+    /// distances.
+    fn survive(&mut self, count: usize) -> Result<(), OptimizeError> {
+        let (d, m, k) = (self.dimension, self.objective_count, self.constraint_count);
+        let (from, to) = (&self.members, &mut self.next);
+        let matrix =
+            ObjectiveMatrix::new(&from.objective_values[..count * m], m).map_err(sort_failure)?;
+        let survival = &mut self.survival;
+        survival
+            .select(matrix, &from.violations[..count], self.population)
+            .map_err(sort_failure)?;
+        for (i, &s) in survival.selected().iter().enumerate() {
+            for (to, from, width) in [
+                (&mut to.decisions, &from.decisions, d),
+                (&mut to.objective_values, &from.objective_values, m),
+                (&mut to.constraint_values, &from.constraint_values, k),
+            ] {
+                row_mut(to, i, width).copy_from_slice(row(from, s, width));
+            }
+            to.violations[i] = from.violations[s];
+            self.rank[i] = survival.rank(s);
+            self.crowding[i] = survival.crowding(s);
+        }
+        std::mem::swap(&mut self.members, &mut self.next);
+        Ok(())
+    }
+}
+
+/// The parts of an [`Nsga2State`] that breeding uses.
+struct Breeding<'a> {
+    /// The parents as mating selection reads them.
+    ranked: RankedPopulation<'a>,
+    /// The parents' decisions (rows `0..Num`).
+    parents: &'a [f64],
+    /// The decision rows after the parents, where the children are made.
+    children: &'a mut [f64],
+    /// As [`Nsga2State::scratch`].
+    scratch: &'a mut [Vec<usize>; 2],
+}
+
+/// A sorting failure: impossible for values that came out of the evaluator
+/// (finite objectives, finite violations `>= 0`), so an optimizer's bug, and
+/// reported as such rather than as a panic.
+fn sort_failure(error: ParetoError) -> OptimizeError {
+    OptimizeError::InvalidOutcome {
+        reason: format!("nsga2 could not sort its evaluated members: {error}"),
+    }
 }

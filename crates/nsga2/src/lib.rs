@@ -5,25 +5,29 @@
 //! doi:10.1109/4235.996017) on any [`loft_core::Problem`], as the spec's §5
 //! reads it:
 //!
-//! * [`Nsga2`] implements [`loft_core::Optimizer`] (name `"nsga2"`): random
-//!   initial population, then per generation mating selection, variation,
-//!   evaluation and elitist (μ + λ) survival by constrained fronts and crowding
-//!   distance (via loft-pareto). Constrained problems are handled by Deb's
-//!   constrained domination in selection and survival.
+//! * [`Nsga2`] is a [`loft_core::Solver`] (name `"nsga2"`), run by loft-core's
+//!   executor: a random initial population (iteration 0), then per generation
+//!   mating selection, variation, evaluation and elitist (μ + λ) survival by
+//!   constrained fronts and crowding distance (via loft-pareto). Constrained
+//!   problems are handled by Deb's constrained domination in selection and
+//!   survival; every member keeps its constraint values `g_k`.
 //! * Two flavours ([`Nsga2Flavor`], \[A16\]): Deb's C code v1.1.6 (default:
 //!   crowded binary tournament on constrained dominance, bounded SBX, bounded
 //!   polynomial mutation) and Seshadri's MATLAB code (mating pool `Spool`,
 //!   tournament size `Stour`, unbounded SBX, unscaled mutation), which the seed
-//!   paper's Table 2 parameter names come from.
+//!   paper's Table 2 parameter names come from; `Spool` and `Stour` are fields
+//!   of [`Nsga2Flavor::Seshadri`].
 //! * Checked parameters ([`Nsga2Params`] → [`ValidNsga2Params`]) with the
 //!   paper's presets [`Nsga2Params::paper_equal_budget`] and
 //!   [`Nsga2Params::paper_table`] (\[A15\]).
 //! * The operators as pure functions of their uniform draws
 //!   ([`sbx_bounded_variable`], [`polynomial_mutation_bounded_value`], ...) and
-//!   as whole-vector functions drawing from any `rand::Rng`.
+//!   as whole-vector functions drawing from any `rand::Rng`; the tournaments
+//!   ([`deb_tournament`], [`seshadri_tournament_selection`]) and the survival
+//!   ([`survivors`]) as functions too.
 //!
-//! Every evaluation, the initial population's included (\[A36\]), is counted by
-//! the [`loft_core::Evaluator`]; a run stops exactly at the evaluation budget.
+//! Every evaluation, the initial population's included (\[A36\]), counts
+//! against the budget, and `Budget::evaluations(n)` performs exactly `n`.
 //!
 //! ```
 //! use loft_core::{Bounds, Budget, FnProblem, NoopObserver, Optimizer};
@@ -46,17 +50,18 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+// Reading order, each module using only those before it: `error`, `params`,
+// `root` and `operators`, `selection`, `survival`, `algorithm`.
 mod algorithm;
-mod errors;
+mod error;
 mod operators;
 mod params;
 mod root;
 mod selection;
 mod survival;
-mod workspace;
 
-pub use algorithm::{Nsga2, SESHADRI_PARENT_REDRAWS};
-pub use errors::{Nsga2Error, Result};
+pub use algorithm::{Nsga2, Nsga2State, SESHADRI_PARENT_REDRAWS};
+pub use error::Nsga2Error;
 pub use operators::{
     polynomial_mutation_bounded, polynomial_mutation_bounded_value, polynomial_mutation_unscaled,
     polynomial_mutation_unscaled_value, sbx_bounded, sbx_bounded_variable, sbx_unbounded,

@@ -11,7 +11,7 @@
 //! for `u ~ U[0, 1)`, so `p = 0` never and `p = 1` always fires; the fixed
 //! per-variable and child-swap coin flips keep Deb's `u <= 0.5`.
 
-use loft_core::{copy_row, Bounds};
+use loft_core::Bounds;
 use rand::Rng;
 
 use crate::root::root21;
@@ -302,8 +302,8 @@ pub(crate) fn sbx_bounded_indexed<R: Rng + ?Sized>(
     child2: &mut [f64],
     rng: &mut R,
 ) {
-    copy_row(child1, parent1);
-    copy_row(child2, parent2);
+    child1.copy_from_slice(parent1);
+    child2.copy_from_slice(parent2);
     if rng.random::<f64>() >= crossover_probability {
         return;
     }

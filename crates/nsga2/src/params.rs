@@ -1,13 +1,24 @@
-//! NSGA-II parameters: an unchecked builder, its checked form, and the paper's presets.
+//! NSGA-II parameters: an unchecked builder, its checked form, and the
+//! paper's presets.
 
 use loft_core::NonFinitePolicy;
 use serde::{Deserialize, Serialize};
 
-use crate::errors::{Nsga2Error, Result};
+use crate::error::Nsga2Error;
 
-/// Which reference implementation's conventions NSGA-II follows (spec §5.4, §5.5, \[A16\]).
+/// Which reference implementation's conventions NSGA-II follows (spec §5.4,
+/// §5.5, \[A16\]), with the parameters only that flavour uses.
+///
+/// ```
+/// use loft_nsga2::Nsga2Flavor;
+/// assert_eq!(Nsga2Flavor::default(), Nsga2Flavor::Deb);
+/// assert_eq!(
+///     Nsga2Flavor::seshadri(),
+///     Nsga2Flavor::Seshadri { mating_pool: None, tournament_size: 2 }
+/// );
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "kebab-case", deny_unknown_fields)]
 #[non_exhaustive]
 pub enum Nsga2Flavor {
     /// Deb's C code v1.1.6 (the default, what "NSGA-II" means): `Num` children
@@ -23,7 +34,30 @@ pub enum Nsga2Flavor {
     /// unscaled polynomial mutation of one random pool member on every variable
     /// (one child). The seed paper's Table 2 names (`Spool`, `Stour`) are this
     /// code's parameters.
-    Seshadri,
+    Seshadri {
+        /// Mating-pool size `Spool` (at least 2); `None` = `round(Num/2)`,
+        /// Seshadri's default (MATLAB rounds halves up).
+        #[serde(default)]
+        mating_pool: Option<usize>,
+        /// Tournament size `Stour`: distinct candidates per tournament, in
+        /// `1..=Num` (Seshadri's default 2).
+        #[serde(default = "seshadri_tournament_size")]
+        tournament_size: usize,
+    },
+}
+
+fn seshadri_tournament_size() -> usize {
+    2
+}
+
+impl Nsga2Flavor {
+    /// The Seshadri flavour with its defaults: `Spool = round(Num/2)`, `Stour = 2`.
+    pub const fn seshadri() -> Self {
+        Self::Seshadri {
+            mating_pool: None,
+            tournament_size: 2,
+        }
+    }
 }
 
 /// NSGA-II parameters as given by the user (unchecked); [`check`](Self::check)
@@ -34,14 +68,12 @@ pub enum Nsga2Flavor {
 /// | parameter | default | symbol |
 /// |---|---|---|
 /// | `population` | 100 | `Num` (paper Table 2) |
-/// | `flavor` | [`Nsga2Flavor::Deb`] | \[A16\] |
+/// | `flavor` | [`Nsga2Flavor::Deb`] (Seshadri's `Spool`, `Stour` are fields of its variant) | \[A16\] |
 /// | `crossover_eta` | 20 | `η_c` |
 /// | `mutation_eta` | 20 | `η_m` |
 /// | `crossover_probability` | 0.9 | `p_c` |
 /// | `mutation_probability` | `None` = `1/n` (n = problem dimension) | `p_m` (Deb flavour only) |
 /// | `max_generations` | `None` (the [`Budget`](loft_core::Budget) decides) | `Itr_max` |
-/// | `mating_pool` | `None` = `round(Num/2)` (Seshadri's default) | `Spool` (Seshadri flavour only) |
-/// | `tournament_size` | 2 | `Stour` (Seshadri flavour only) |
 /// | `non_finite` | [`NonFinitePolicy::Error`] | — |
 ///
 /// ```
@@ -66,8 +98,6 @@ pub struct Nsga2Params {
     crossover_probability: f64,
     mutation_probability: Option<f64>,
     max_generations: Option<u64>,
-    mating_pool: Option<usize>,
-    tournament_size: usize,
     non_finite: NonFinitePolicy,
 }
 
@@ -88,8 +118,6 @@ impl Nsga2Params {
             crossover_probability: 0.9,
             mutation_probability: None,
             max_generations: None,
-            mating_pool: None,
-            tournament_size: 2,
             non_finite: NonFinitePolicy::Error,
         }
     }
@@ -108,10 +136,11 @@ impl Nsga2Params {
     pub fn paper_table() -> Self {
         Self::new()
             .population(20)
-            .flavor(Nsga2Flavor::Seshadri)
+            .flavor(Nsga2Flavor::Seshadri {
+                mating_pool: Some(25),
+                tournament_size: 2,
+            })
             .max_generations(Some(20))
-            .mating_pool(Some(25))
-            .tournament_size(2)
     }
 
     /// Population size `Num`.
@@ -120,7 +149,7 @@ impl Nsga2Params {
         self
     }
 
-    /// Reference-implementation flavour.
+    /// Reference-implementation flavour, with its own parameters.
     pub fn flavor(mut self, flavor: Nsga2Flavor) -> Self {
         self.flavor = flavor;
         self
@@ -151,21 +180,12 @@ impl Nsga2Params {
         self
     }
 
-    /// The optimizer's own generation cap (`Itr_max`); `None` = only the budget stops the run.
+    /// The optimizer's own generation cap (`Itr_max`, at least 1); `None` =
+    /// only the budget stops the run. With a cap, NSGA-II has a fixed schedule, and a
+    /// budget it would end before is refused
+    /// ([`OptimizeError::ScheduleTooShort`](loft_core::OptimizeError::ScheduleTooShort)).
     pub fn max_generations(mut self, generations: Option<u64>) -> Self {
         self.max_generations = generations;
-        self
-    }
-
-    /// Seshadri mating-pool size `Spool`; `None` = `round(Num/2)`.
-    pub fn mating_pool(mut self, pool: Option<usize>) -> Self {
-        self.mating_pool = pool;
-        self
-    }
-
-    /// Seshadri tournament size `Stour` (distinct candidates per tournament).
-    pub fn tournament_size(mut self, size: usize) -> Self {
-        self.tournament_size = size;
         self
     }
 
@@ -181,13 +201,13 @@ impl Nsga2Params {
     /// [`Nsga2Error::Population`] (< 2), [`Nsga2Error::OddPopulation`] (Deb
     /// flavour), [`Nsga2Error::DistributionIndex`] (negative, NaN, infinite),
     /// [`Nsga2Error::Probability`] (outside `[0, 1]` or NaN),
-    /// [`Nsga2Error::MatingPool`] (< 2) and [`Nsga2Error::TournamentSize`]
-    /// (0 or above the population), the last two for the Seshadri flavour only.
-    pub fn check(&self) -> Result<ValidNsga2Params> {
-        if self.population < 2 {
-            return Err(Nsga2Error::Population {
-                population: self.population,
-            });
+    /// [`Nsga2Error::MaxGenerations`] (`Some(0)`), and for the
+    /// Seshadri flavour [`Nsga2Error::MatingPool`] (< 2) and
+    /// [`Nsga2Error::TournamentSize`] (0 or above the population).
+    pub fn check(&self) -> Result<ValidNsga2Params, Nsga2Error> {
+        let population = self.population;
+        if population < 2 {
+            return Err(Nsga2Error::Population { population });
         }
         check_eta("crossover_eta", self.crossover_eta)?;
         check_eta("mutation_eta", self.mutation_eta)?;
@@ -195,25 +215,26 @@ impl Nsga2Params {
         if let Some(p) = self.mutation_probability {
             check_probability("mutation_probability", p)?;
         }
+        if self.max_generations == Some(0) {
+            return Err(Nsga2Error::MaxGenerations { generations: 0 });
+        }
         let mating_pool = match self.flavor {
-            Nsga2Flavor::Deb => {
-                if !self.population.is_multiple_of(2) {
-                    return Err(Nsga2Error::OddPopulation {
-                        population: self.population,
-                    });
-                }
-                self.population
+            Nsga2Flavor::Deb if !population.is_multiple_of(2) => {
+                return Err(Nsga2Error::OddPopulation { population });
             }
-            Nsga2Flavor::Seshadri => {
-                // MATLAB's round(pop/2) rounds halves away from zero.
-                let pool = self.mating_pool.unwrap_or(self.population.div_ceil(2));
+            Nsga2Flavor::Deb => population,
+            Nsga2Flavor::Seshadri {
+                mating_pool,
+                tournament_size,
+            } => {
+                let pool = mating_pool.unwrap_or(population.div_ceil(2));
                 if pool < 2 {
                     return Err(Nsga2Error::MatingPool { pool });
                 }
-                if self.tournament_size == 0 || self.tournament_size > self.population {
+                if tournament_size == 0 || tournament_size > population {
                     return Err(Nsga2Error::TournamentSize {
-                        size: self.tournament_size,
-                        population: self.population,
+                        size: tournament_size,
+                        population,
                     });
                 }
                 pool
@@ -226,7 +247,7 @@ impl Nsga2Params {
     }
 }
 
-fn check_eta(field: &'static str, value: f64) -> Result<()> {
+fn check_eta(field: &'static str, value: f64) -> Result<(), Nsga2Error> {
     if value.is_finite() && value >= 0.0 {
         Ok(())
     } else {
@@ -234,7 +255,7 @@ fn check_eta(field: &'static str, value: f64) -> Result<()> {
     }
 }
 
-fn check_probability(field: &'static str, value: f64) -> Result<()> {
+fn check_probability(field: &'static str, value: f64) -> Result<(), Nsga2Error> {
     if (0.0..=1.0).contains(&value) {
         Ok(())
     } else {
@@ -260,7 +281,7 @@ impl ValidNsga2Params {
         self.params.population
     }
 
-    /// The flavour.
+    /// The flavour, as given.
     pub fn flavor(&self) -> Nsga2Flavor {
         self.params.flavor
     }
@@ -293,14 +314,21 @@ impl ValidNsga2Params {
         self.params.max_generations
     }
 
-    /// Mating-pool size: `Spool` (Seshadri, resolved) or `Num` (Deb).
+    /// Mating-pool size: `Spool` (Seshadri, its default resolved) or `Num`
+    /// (Deb: every individual takes part in two binary tournaments, `Num`
+    /// winners in all).
     pub fn mating_pool(&self) -> usize {
         self.mating_pool
     }
 
-    /// Seshadri tournament size `Stour`.
+    /// Tournament size: `Stour` (Seshadri) or 2 (Deb's binary tournament).
     pub fn tournament_size(&self) -> usize {
-        self.params.tournament_size
+        match self.params.flavor {
+            Nsga2Flavor::Deb => 2,
+            Nsga2Flavor::Seshadri {
+                tournament_size, ..
+            } => tournament_size,
+        }
     }
 
     /// Non-finite evaluation policy.
@@ -308,11 +336,21 @@ impl ValidNsga2Params {
         self.params.non_finite
     }
 
-    /// Most children one generation can make: `Num` (Deb) or `2·Spool` (Seshadri).
+    /// Fewest children one generation makes: `Num` (Deb) or `Spool`
+    /// (Seshadri, every slot a mutation).
+    pub fn min_offspring(&self) -> usize {
+        match self.params.flavor {
+            Nsga2Flavor::Deb => self.params.population,
+            Nsga2Flavor::Seshadri { .. } => self.mating_pool,
+        }
+    }
+
+    /// Most children one generation makes: `Num` (Deb) or `2·Spool`
+    /// (Seshadri, every slot a crossover).
     pub fn max_offspring(&self) -> usize {
         match self.params.flavor {
             Nsga2Flavor::Deb => self.params.population,
-            Nsga2Flavor::Seshadri => 2 * self.mating_pool,
+            Nsga2Flavor::Seshadri { .. } => 2 * self.mating_pool,
         }
     }
 }
@@ -330,8 +368,8 @@ mod tests {
         assert_eq!(v.crossover_probability(), 0.9);
         assert_eq!(v.mutation_probability_for(5), 0.2);
         assert_eq!(v.max_generations(), None);
-        assert_eq!(v.mating_pool(), 100);
-        assert_eq!(v.max_offspring(), 100);
+        assert_eq!((v.mating_pool(), v.tournament_size()), (100, 2));
+        assert_eq!((v.min_offspring(), v.max_offspring()), (100, 100));
         assert_eq!(v.non_finite(), NonFinitePolicy::Error);
     }
 
@@ -341,22 +379,25 @@ mod tests {
         assert_eq!((e.population(), e.flavor()), (20, Nsga2Flavor::Deb));
         assert_eq!(e.max_generations(), None);
         let t = Nsga2Params::paper_table().check().unwrap();
-        assert_eq!((t.population(), t.flavor()), (20, Nsga2Flavor::Seshadri));
+        assert_eq!(t.population(), 20);
+        assert_eq!(
+            t.flavor(),
+            Nsga2Flavor::Seshadri {
+                mating_pool: Some(25),
+                tournament_size: 2
+            }
+        );
         assert_eq!((t.mating_pool(), t.tournament_size()), (25, 2));
         assert_eq!((t.crossover_eta(), t.mutation_eta()), (20.0, 20.0));
         assert_eq!(t.max_generations(), Some(20));
-        assert_eq!(t.max_offspring(), 50);
+        assert_eq!((t.min_offspring(), t.max_offspring()), (25, 50));
     }
 
     #[test]
     fn seshadri_default_pool_is_matlab_round_of_half() {
         let p = |n| {
-            Nsga2Params::new()
-                .flavor(Nsga2Flavor::Seshadri)
-                .population(n)
-                .check()
-                .unwrap()
-                .mating_pool()
+            let params = Nsga2Params::new().flavor(Nsga2Flavor::seshadri());
+            params.population(n).check().unwrap().mating_pool()
         };
         assert_eq!(p(20), 10);
         assert_eq!(p(5), 3); // round(2.5) = 3 in MATLAB
@@ -374,65 +415,55 @@ mod tests {
             base.population(21).check(),
             Err(Nsga2Error::OddPopulation { population: 21 })
         );
+        let seshadri = |pool, size| Nsga2Flavor::Seshadri {
+            mating_pool: pool,
+            tournament_size: size,
+        };
         assert!(base
             .population(21)
-            .flavor(Nsga2Flavor::Seshadri)
+            .flavor(seshadri(None, 2))
             .check()
             .is_ok());
-        assert!(matches!(
-            base.crossover_eta(-1.0).check(),
-            Err(Nsga2Error::DistributionIndex {
-                field: "crossover_eta",
-                ..
-            })
-        ));
-        assert!(matches!(
-            base.mutation_eta(f64::NAN).check(),
-            Err(Nsga2Error::DistributionIndex {
-                field: "mutation_eta",
-                ..
-            })
-        ));
-        assert!(matches!(
-            base.mutation_eta(f64::INFINITY).check(),
-            Err(Nsga2Error::DistributionIndex { .. })
-        ));
-        assert!(matches!(
-            base.crossover_probability(1.5).check(),
-            Err(Nsga2Error::Probability {
-                field: "crossover_probability",
-                ..
-            })
-        ));
-        assert!(matches!(
-            base.crossover_probability(f64::NAN).check(),
-            Err(Nsga2Error::Probability { .. })
-        ));
-        assert!(matches!(
-            base.mutation_probability(Some(-0.1)).check(),
-            Err(Nsga2Error::Probability {
-                field: "mutation_probability",
-                ..
-            })
-        ));
-        let s = base.flavor(Nsga2Flavor::Seshadri).population(10);
+        let field_of = |params: Nsga2Params| match params.check() {
+            Err(
+                Nsga2Error::DistributionIndex { field, .. } | Nsga2Error::Probability { field, .. },
+            ) => field,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(field_of(base.crossover_eta(-1.0)), "crossover_eta");
+        assert_eq!(field_of(base.mutation_eta(f64::NAN)), "mutation_eta");
+        assert_eq!(field_of(base.mutation_eta(f64::INFINITY)), "mutation_eta");
+        let error = base.crossover_probability(1.5).check().unwrap_err();
         assert_eq!(
-            s.mating_pool(Some(1)).check(),
-            Err(Nsga2Error::MatingPool { pool: 1 })
+            error.to_string(),
+            "`crossover_probability` must lie in [0, 1], got 1.5"
         );
         assert_eq!(
-            s.tournament_size(0).check(),
-            Err(Nsga2Error::TournamentSize {
-                size: 0,
-                population: 10
-            })
+            field_of(base.crossover_probability(f64::NAN)),
+            "crossover_probability"
         );
         assert_eq!(
-            s.tournament_size(11).check(),
-            Err(Nsga2Error::TournamentSize {
-                size: 11,
-                population: 10
-            })
+            field_of(base.mutation_probability(Some(-0.1))),
+            "mutation_probability"
+        );
+        let s = base.population(10);
+        let error = s.flavor(seshadri(Some(1), 2)).check().unwrap_err();
+        assert_eq!(error, Nsga2Error::MatingPool { pool: 1 });
+        assert!(error.to_string().contains("mating_pool"), "{error}");
+        for size in [0, 11] {
+            let error = s.flavor(seshadri(None, size)).check().unwrap_err();
+            assert_eq!(
+                error,
+                Nsga2Error::TournamentSize {
+                    size,
+                    population: 10
+                }
+            );
+            assert!(error.to_string().contains("tournament_size"), "{error}");
+        }
+        assert_eq!(
+            base.max_generations(Some(0)).check(),
+            Err(Nsga2Error::MaxGenerations { generations: 0 })
         );
         // The boundary values are allowed.
         assert!(base
@@ -440,17 +471,37 @@ mod tests {
             .crossover_probability(0.0)
             .mutation_probability(Some(1.0))
             .population(2)
+            .max_generations(Some(1))
             .check()
             .is_ok());
-        assert!(s.tournament_size(10).mating_pool(Some(2)).check().is_ok());
+        assert!(s.flavor(seshadri(Some(2), 10)).check().is_ok());
     }
 
     #[test]
-    fn seshadri_only_fields_are_ignored_by_deb() {
-        assert!(Nsga2Params::new()
-            .mating_pool(Some(0))
-            .tournament_size(0)
-            .check()
-            .is_ok());
+    fn parameters_read_back_from_json_with_defaults_for_missing_fields() {
+        let table = Nsga2Params::paper_table();
+        let json = serde_json::to_string(&table).unwrap();
+        assert_eq!(serde_json::from_str::<Nsga2Params>(&json).unwrap(), table);
+        let given: Nsga2Params = serde_json::from_str(
+            r#"{"population": 30, "flavor": {"seshadri": {"mating_pool": 12}}}"#,
+        )
+        .unwrap();
+        assert_eq!(
+            given,
+            Nsga2Params::new()
+                .population(30)
+                .flavor(Nsga2Flavor::Seshadri {
+                    mating_pool: Some(12),
+                    tournament_size: 2
+                })
+        );
+        let deb: Nsga2Params = serde_json::from_str(r#"{"flavor": "deb"}"#).unwrap();
+        assert_eq!(deb, Nsga2Params::new());
+        // A Seshadri-only field outside its variant is refused.
+        assert!(serde_json::from_str::<Nsga2Params>(r#"{"mating_pool": 12}"#).is_err());
+        assert!(
+            serde_json::from_str::<Nsga2Params>(r#"{"flavor": {"seshadri": {"pool": 12}}}"#)
+                .is_err()
+        );
     }
 }

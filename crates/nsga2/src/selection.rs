@@ -1,6 +1,7 @@
 //! Mating selection: Deb's crowded binary tournament on constrained dominance
 //! (`tourselect.c`, spec §5.4) and Seshadri's rank tournament (spec §5.5).
 
+use loft_core::row;
 use loft_pareto::{constrained_compare, Dominance};
 use rand::Rng;
 
@@ -32,8 +33,8 @@ impl RankedPopulation<'_> {
         self.violations.is_empty()
     }
 
-    fn row(&self, i: usize) -> &[f64] {
-        &self.objective_values[i * self.objectives..(i + 1) * self.objectives]
+    fn objectives(&self, i: usize) -> &[f64] {
+        row(self.objective_values, i, self.objectives)
     }
 }
 
@@ -60,7 +61,12 @@ pub fn deb_tournament<R: Rng + ?Sized>(
     rng: &mut R,
 ) -> usize {
     let cv = population.violations;
-    match constrained_compare(population.row(a), cv[a], population.row(b), cv[b]) {
+    match constrained_compare(
+        population.objectives(a),
+        cv[a],
+        population.objectives(b),
+        cv[b],
+    ) {
         Dominance::Dominates => a,
         Dominance::Dominated => b,
         Dominance::Equal | Dominance::Incomparable => {
@@ -78,9 +84,9 @@ pub fn deb_tournament<R: Rng + ?Sized>(
     }
 }
 
-/// Two independent random permutations of `0..n`, drawn interleaved as in
-/// Deb's `tourselect.c` (step `i` swaps `a1[i]` with `a1[rnd(i, n-1)]`, then
-/// `a2[i]` with `a2[rnd(i, n-1)]`).
+/// Two independent random permutations of `0..a1.len()` into `a1` and `a2`
+/// (of equal length), drawn interleaved as in Deb's `tourselect.c`: step `i`
+/// swaps `a1[i]` with `a1[rnd(i, n-1)]`, then `a2[i]` with `a2[rnd(i, n-1)]`.
 pub(crate) fn two_permutations<R: Rng + ?Sized>(a1: &mut [usize], a2: &mut [usize], rng: &mut R) {
     let n = a1.len();
     for (i, (x, y)) in a1.iter_mut().zip(a2.iter_mut()).enumerate() {
@@ -95,42 +101,27 @@ pub(crate) fn two_permutations<R: Rng + ?Sized>(a1: &mut [usize], a2: &mut [usiz
     }
 }
 
-/// The parent pairs of one Deb generation, in Deb's order, for an even `n`
-/// (`a1`, `a2` from [`two_permutations`]). Pair `p` makes children `2p` and
-/// `2p + 1`; `tournament` is called for the two parents of a pair, then
-/// `pair` with them (so draws interleave as in `tourselect.c`); both get the
-/// mutable `state` (e.g. the generator and the child buffers).
+/// The tournaments of one Deb generation, two per parent pair, in Deb's
+/// order, from the two permutations `a1`, `a2` of an even `n`: pair `p`'s
+/// parents are the winners of its two contests, and it makes children `2p`
+/// and `2p + 1`.
 ///
-/// For `n` a multiple of 4 this is exactly Deb's scheme: for `i = 0, 4, 8, …`
-/// the pair `(a1[i] vs a1[i+1], a1[i+2] vs a1[i+3])`, then the same with `a2`.
-/// For `n ≡ 2 (mod 4)` (Deb's code refuses it) the last pair is
+/// For `n` a multiple of 4 this is exactly `tourselect.c`: for `i = 0, 4,
+/// 8, …` the pair `(a1[i] vs a1[i+1], a1[i+2] vs a1[i+3])`, then the same
+/// with `a2`. For `n ≡ 2 (mod 4)` (Deb's code refuses it) the last pair is
 /// `(a1[n-2] vs a1[n-1], a2[n-2] vs a2[n-1])`: still `n` children, and every
 /// individual still takes part in exactly two tournaments (\[LN1\]).
-pub(crate) fn for_each_deb_pair<S: ?Sized>(
-    a1: &[usize],
-    a2: &[usize],
-    state: &mut S,
-    mut tournament: impl FnMut(&mut S, usize, usize) -> usize,
-    mut pair: impl FnMut(&mut S, usize, usize, usize),
-) {
+pub(crate) fn deb_contests<'a>(
+    a1: &'a [usize],
+    a2: &'a [usize],
+) -> impl Iterator<Item = [(usize, usize); 2]> + 'a {
     let n = a1.len();
-    debug_assert!(n.is_multiple_of(2) && a2.len() == n);
-    let mut next_pair = 0;
-    let mut i = 0;
-    while i + 4 <= n {
-        for a in [a1, a2] {
-            let p1 = tournament(state, a[i], a[i + 1]);
-            let p2 = tournament(state, a[i + 2], a[i + 3]);
-            pair(state, next_pair, p1, p2);
-            next_pair += 1;
-        }
-        i += 4;
-    }
-    if i + 2 == n {
-        let p1 = tournament(state, a1[i], a1[i + 1]);
-        let p2 = tournament(state, a2[i], a2[i + 1]);
-        pair(state, next_pair, p1, p2);
-    }
+    let whole = (0..n / 4).flat_map(move |q| {
+        let i = 4 * q;
+        [a1, a2].map(|a| [(a[i], a[i + 1]), (a[i + 2], a[i + 3])])
+    });
+    let last = (n % 4 == 2).then(|| [(a1[n - 2], a1[n - 1]), (a2[n - 2], a2[n - 1])]);
+    whole.chain(last)
 }
 
 /// Seshadri's `tournament_selection.m` (spec §5.5): fills `pool` with the
@@ -209,38 +200,39 @@ mod tests {
         for n in [2usize, 4, 6, 10, 20, 22, 100] {
             let (mut a1, mut a2) = (vec![0; n], vec![0; n]);
             two_permutations(&mut a1, &mut a2, &mut rng);
-            let mut state = (vec![0usize; n], Vec::new());
-            for_each_deb_pair(
-                &a1,
-                &a2,
-                &mut state,
-                |s, a, b| {
-                    s.0[a] += 1;
-                    s.0[b] += 1;
-                    a
-                },
-                |s, p, _, _| s.1.push(p),
-            );
-            let (appearances, pairs) = state;
+            let mut appearances = vec![0; n];
+            let mut pairs = 0;
+            for contests in deb_contests(&a1, &a2) {
+                for (a, b) in contests {
+                    appearances[a] += 1;
+                    appearances[b] += 1;
+                }
+                pairs += 1;
+            }
             assert!(appearances.iter().all(|&c| c == 2), "n = {n}");
-            assert_eq!(pairs, (0..n / 2).collect::<Vec<_>>(), "n = {n}");
+            assert_eq!(pairs, n / 2, "n = {n}");
         }
     }
 
     #[test]
-    fn deb_order_for_multiples_of_four() {
+    fn deb_order_for_multiples_of_four_and_the_last_pair_otherwise() {
         // Identity permutations make the pairing visible: Deb's loop forms
         // (0v1, 2v3) from a1, then (0v1, 2v3) from a2, then (4v5, 6v7) ...
         let a: Vec<usize> = (0..8).collect();
-        let mut seen = Vec::new();
-        for_each_deb_pair(
-            &a,
-            &a,
-            &mut seen,
-            |_, x, y| x * 10 + y,
-            |s, p, x, y| s.push((p, x, y)),
+        let seen: Vec<_> = deb_contests(&a, &a).collect();
+        let expected = [
+            [(0, 1), (2, 3)],
+            [(0, 1), (2, 3)],
+            [(4, 5), (6, 7)],
+            [(4, 5), (6, 7)],
+        ];
+        assert_eq!(seen, expected);
+        let (a1, a2): (Vec<usize>, Vec<usize>) = ((0..6).collect(), (10..16).collect());
+        let seen: Vec<_> = deb_contests(&a1, &a2).collect();
+        assert_eq!(
+            seen,
+            [[(0, 1), (2, 3)], [(10, 11), (12, 13)], [(4, 5), (14, 15)]]
         );
-        assert_eq!(seen, vec![(0, 1, 23), (1, 1, 23), (2, 45, 67), (3, 45, 67)]);
     }
 
     #[test]

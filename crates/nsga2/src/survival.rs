@@ -3,12 +3,11 @@
 
 use loft_pareto::{ObjectiveMatrix, ParetoError, ParetoOrder, ParetoSorter, SortAlgorithm};
 
-/// Reusable survival workspace: after [`select`](Self::select), the survivors
-/// (indices into the merged population) best first, with the front rank and
-/// crowding distance each had in the merged population (what the next mating
-/// selection uses, as in Deb's and Seshadri's codes). After the first call of
-/// a given size nothing is allocated (loft-pareto's [`ParetoSorter`] keeps its
-/// buffers too).
+/// Survival's sorter and its result, reused from one generation to the
+/// next: after [`select`](Self::select), the survivors (indices into the
+/// merged population) best first, with the front rank and crowding distance
+/// each had in the merged population (what the next mating selection uses,
+/// as in Deb's and Seshadri's codes, \[LN6\]).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Survival {
     sorter: ParetoSorter,
@@ -19,18 +18,11 @@ pub(crate) struct Survival {
 }
 
 impl Survival {
-    /// A workspace sorting with `algorithm`.
+    /// Survival sorting with `algorithm`.
     pub(crate) fn new(algorithm: SortAlgorithm) -> Self {
-        let mut survival = Self::default();
-        survival.prepare(algorithm);
-        survival
-    }
-
-    /// Switches the sorter to `algorithm` if it uses another one (the sorter
-    /// and the order size their buffers on first use and keep them).
-    pub(crate) fn prepare(&mut self, algorithm: SortAlgorithm) {
-        if self.sorter.algorithm() != algorithm {
-            self.sorter = ParetoSorter::with_algorithm(algorithm);
+        Self {
+            sorter: ParetoSorter::with_algorithm(algorithm),
+            ..Self::default()
         }
     }
 

@@ -3,10 +3,13 @@
 
 mod common;
 
+use std::time::Duration;
+
 use common::{brute_force_ranks, dtlz2, half_plane, zdt1};
 use loft_core::{
-    Bounds, Budget, CountingProblem, EvaluationError, FnProblem, NonFinitePolicy, NoopObserver,
-    OptimizeError, Optimizer, Outcome, Problem, ProblemError, RecordingObserver,
+    total_violation, Bounds, Budget, Control, CountingProblem, Evaluation, EvaluationError,
+    FnProblem, FnProblemWithConstraints, IterationView, NonFinitePolicy, NoopObserver,
+    OptimizeError, Optimizer, Outcome, Problem, ProblemError, RecordingObserver, Termination,
 };
 use loft_nsga2::{survivors, Nsga2, Nsga2Error, Nsga2Flavor, Nsga2Params};
 use loft_pareto::{crowding_distance, CrowdingVariant, ObjectiveMatrix, SortAlgorithm};
@@ -20,8 +23,10 @@ fn seshadri(population: usize, pool: usize) -> Nsga2 {
     Nsga2::new(
         Nsga2Params::new()
             .population(population)
-            .flavor(Nsga2Flavor::Seshadri)
-            .mating_pool(Some(pool)),
+            .flavor(Nsga2Flavor::Seshadri {
+                mating_pool: Some(pool),
+                tournament_size: 2,
+            }),
     )
     .unwrap()
 }
@@ -46,6 +51,7 @@ fn the_paper_budget_is_20_plus_38_generations_of_20() {
     assert_eq!(problem.count(), 780);
     assert_eq!(out.iterations, 38);
     assert_eq!(out.population.len(), 20);
+    assert_eq!(out.termination, Termination::EvaluationBudget);
 }
 
 #[test]
@@ -62,7 +68,9 @@ fn evaluation_count_equals_budget_for_partial_last_generations() {
         assert_eq!(problem.count() - before, budget);
         before = problem.count();
         assert_eq!(out.iterations, (budget - 20).div_ceil(20));
-        assert_eq!(observer.snapshots.len() as u64, out.iterations);
+        assert_eq!(out.termination, Termination::EvaluationBudget);
+        // The initial population is iteration 0, and the observer sees it.
+        assert_eq!(observer.records.len() as u64, out.iterations + 1);
         assert_eq!(out.population.len(), 20);
     }
 }
@@ -90,39 +98,70 @@ fn paper_table_runs_its_own_20_generations() {
         .run(&problem, Budget::unlimited(), 3, &mut observer)
         .unwrap();
     assert_eq!(out.iterations, 20);
-    assert_eq!(observer.snapshots.len(), 20);
+    assert_eq!(out.termination, Termination::ScheduleComplete);
+    assert_eq!(observer.records.len(), 21);
     // Children per generation: between Spool (all mutations) and 2 Spool (all crossovers).
     let children = out.evaluations.base - 20;
     assert!((20 * 25..=20 * 50).contains(&children), "{children}");
     assert_eq!(problem.count(), out.evaluations.base);
     // Expected 1.9 Spool = 47.5 per generation; 20 generations: 950 ± a few dozen.
     assert!((850..=1000).contains(&children), "{children}");
-    // The evaluation budget still caps it.
-    let out = run(&nsga2, &problem, Budget::evaluations(300), 3);
-    assert_eq!(out.evaluations.base, 300);
-    assert!(out.iterations < 20);
+    // An evaluation budget the schedule surely reaches caps it: at least
+    // Spool = 25 children a generation, 20 + 20·25 = 520 evaluations.
+    for budget in [300, 520] {
+        let out = run(&nsga2, &problem, Budget::evaluations(budget), 3);
+        assert_eq!(out.evaluations.base, budget);
+        assert!(out.iterations <= 20);
+        assert_eq!(out.termination, Termination::EvaluationBudget);
+    }
+    // One the schedule may end before is refused, naming what to change.
+    match nsga2.run(&problem, Budget::evaluations(521), 3, &mut NoopObserver) {
+        Err(OptimizeError::ScheduleTooShort {
+            schedule_evaluations: 520,
+            schedule_iterations: 20,
+            hint,
+            ..
+        }) => assert!(hint.contains("Nsga2Params::max_generations"), "{hint}"),
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]
-fn generation_budget_and_own_cap_take_the_smaller() {
+fn own_generation_cap_is_a_schedule_that_a_budget_must_fit() {
     let problem = zdt1(4);
     let out = run(&deb(10), &problem, Budget::iterations(7), 2);
     assert_eq!((out.iterations, out.evaluations.base), (7, 80));
+    assert_eq!(out.termination, Termination::IterationBudget);
     let capped = Nsga2::new(Nsga2Params::new().population(10).max_generations(Some(3))).unwrap();
+    let out = run(&capped, &problem, Budget::unlimited(), 2);
+    assert_eq!((out.iterations, out.evaluations.base), (3, 40));
+    assert_eq!(out.termination, Termination::ScheduleComplete);
+    let out = run(&capped, &problem, Budget::iterations(2), 2);
     assert_eq!(
-        run(&capped, &problem, Budget::iterations(7), 2).iterations,
-        3
+        (out.iterations, out.termination),
+        (2, Termination::IterationBudget)
     );
-    assert_eq!(run(&capped, &problem, Budget::unlimited(), 2).iterations, 3);
     let out = run(&capped, &problem, Budget::evaluations(25), 2);
     assert_eq!((out.iterations, out.evaluations.base), (2, 25));
-    // Zero generations: the initial population only, no observer call.
+    // A budget the schedule ends before is refused, not silently shortened.
+    for budget in [Budget::iterations(7), Budget::evaluations(41)] {
+        assert!(matches!(
+            capped.run(&problem, budget, 2, &mut NoopObserver),
+            Err(OptimizeError::ScheduleTooShort {
+                schedule_evaluations: 40,
+                schedule_iterations: 3,
+                ..
+            })
+        ));
+    }
+    // Zero generations: the initial population only, which the observer sees.
     let mut observer = RecordingObserver::default();
     let out = deb(10)
         .run(&problem, Budget::iterations(0), 2, &mut observer)
         .unwrap();
     assert_eq!((out.iterations, out.evaluations.base), (0, 10));
-    assert!(observer.snapshots.is_empty());
+    assert_eq!(observer.records.len(), 1);
+    assert_eq!(observer.records[0].population, out.population);
     assert!(!out.first_front.is_empty());
 }
 
@@ -173,6 +212,10 @@ fn parameter_errors_are_typed() {
             ..
         })
     ));
+    assert_eq!(
+        Nsga2::new(Nsga2Params::new().max_generations(Some(0))),
+        Err(Nsga2Error::MaxGenerations { generations: 0 })
+    );
 }
 
 #[test]
@@ -260,20 +303,20 @@ fn observer_sees_every_generation() {
         let out = nsga2
             .run(&problem, Budget::evaluations(235), 8, &mut observer)
             .unwrap();
-        let s = &observer.snapshots;
-        assert_eq!(s.len() as u64, out.iterations);
-        for (k, snapshot) in s.iter().enumerate() {
-            assert_eq!(snapshot.iteration, k as u64 + 1);
-            assert_eq!(snapshot.violations.len(), 10);
-            assert_eq!(snapshot.objective_values.len(), 20);
+        let s = &observer.records;
+        assert_eq!(s.len() as u64, out.iterations + 1);
+        assert_eq!(s[0].evaluations.base, 10);
+        for (k, record) in s.iter().enumerate() {
+            assert_eq!(record.iteration, k as u64);
+            assert_eq!(record.population.len(), 10);
+            assert_eq!(record.population.objective_count(), 2);
             if k > 0 {
-                assert!(snapshot.evaluations.base > s[k - 1].evaluations.base);
+                assert!(record.evaluations.base > s[k - 1].evaluations.base);
             }
         }
         let last = s.last().unwrap();
         assert_eq!(last.evaluations, out.evaluations);
-        assert_eq!(last.objective_values, out.population.objective_matrix());
-        assert_eq!(last.decisions, out.population.decision_matrix());
+        assert_eq!(last.population, out.population);
     }
 }
 
@@ -341,8 +384,8 @@ fn final_population_stays_in_bounds_including_degenerate_variables() {
         nsga2
             .run(&problem, Budget::evaluations(600), 3, &mut observer)
             .unwrap();
-        for s in &observer.snapshots {
-            for x in s.decisions.chunks(3) {
+        for r in &observer.records {
+            for x in r.population.decision_matrix().chunks(3) {
                 assert!(bounds.contains(x), "{x:?}");
                 assert_eq!(x[1], 3.0);
             }
@@ -462,24 +505,147 @@ proptest! {
 
     #[test]
     fn evaluation_count_equals_any_budget(
-        half in 1usize..12, extra in 0u64..300, seed in any::<u64>(), seshadri_flavour in any::<bool>(),
+        half in 1usize..12, extra in 0u64..300, seed in any::<u64>(),
+        seshadri_pool in prop_oneof![Just(None), (2usize..30).prop_map(Some)],
     ) {
         let n = 2 * half;
         let problem = CountingProblem::new(zdt1(3));
-        let nsga2 = if seshadri_flavour { seshadri(n, half.max(2)) } else { deb(n) };
+        let nsga2 = match seshadri_pool { Some(pool) => seshadri(n, pool), None => deb(n) };
         let budget = n as u64 + extra;
         let out = run(&nsga2, &problem, Budget::evaluations(budget), seed);
         prop_assert_eq!(out.evaluations.base, budget);
+        prop_assert_eq!(out.evaluations.recreations, 0);
         prop_assert_eq!(problem.count(), budget);
         prop_assert_eq!(out.population.len(), n);
+        prop_assert_eq!(out.termination, Termination::EvaluationBudget);
+    }
+
+    #[test]
+    fn an_iteration_budget_is_that_many_generations_after_the_initial_population(
+        half in 1usize..10, k in 0u64..12, seed in any::<u64>(),
+    ) {
+        let n = 2 * half;
+        let problem = CountingProblem::new(zdt1(3));
+        let mut observer = RecordingObserver::default();
+        let out = deb(n).run(&problem, Budget::iterations(k), seed, &mut observer).unwrap();
+        prop_assert_eq!(out.iterations, k);
+        prop_assert_eq!(out.evaluations.base, n as u64 * (k + 1));
+        prop_assert_eq!(problem.count(), n as u64 * (k + 1));
+        prop_assert_eq!(out.termination, Termination::IterationBudget);
+        let seen: Vec<u64> = observer.records.iter().map(|r| r.iteration).collect();
+        prop_assert_eq!(seen, (0..=k).collect::<Vec<_>>());
+        for (r, expected) in observer.records.iter().zip((1..).map(|g| g * n as u64)) {
+            prop_assert_eq!(r.evaluations.base, expected);
+        }
+        // Seshadri's generations make Spool..=2·Spool children each.
+        let out = run(&seshadri(n + 1, 4), &problem, Budget::iterations(k), seed);
+        prop_assert_eq!(out.iterations, k);
+        let children = out.evaluations.base - (n as u64 + 1);
+        prop_assert!((4 * k..=8 * k).contains(&children), "{}", children);
+    }
+
+    #[test]
+    fn an_observer_stops_the_run_at_the_iteration_it_says(
+        j in 0u64..10, seed in any::<u64>(), seshadri_flavour in any::<bool>(),
+    ) {
+        let nsga2 = if seshadri_flavour { seshadri(8, 5) } else { deb(8) };
+        let mut observer = StopAt { at: j, seen: Vec::new(), last: None };
+        let out = nsga2.run(&zdt1(3), Budget::evaluations(10_000), seed, &mut observer).unwrap();
+        prop_assert_eq!(out.termination, Termination::Observer);
+        prop_assert_eq!(out.iterations, j);
+        prop_assert_eq!(&observer.seen, &(0..=j).collect::<Vec<_>>());
+        // The outcome is the population the observer saw last.
+        let (evaluations, decisions) = observer.last.unwrap();
+        prop_assert_eq!(evaluations, out.evaluations.base);
+        prop_assert_eq!(&decisions, out.population.decision_matrix());
+        if !seshadri_flavour {
+            prop_assert_eq!(out.evaluations.base, 8 * (j + 1));
+        }
+    }
+}
+
+/// Stops the run at iteration `at`, recording what it saw.
+struct StopAt {
+    at: u64,
+    seen: Vec<u64>,
+    last: Option<(u64, Vec<f64>)>,
+}
+
+impl loft_core::Observer for StopAt {
+    fn observe(&mut self, view: &IterationView<'_>) -> Control {
+        self.seen.push(view.iteration);
+        self.last = Some((view.evaluations.base, view.population.decisions.to_vec()));
+        if view.iteration == self.at {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
     }
 }
 
 #[test]
-fn reused_buffers_change_no_result() {
+fn a_time_limit_of_zero_ends_after_the_initial_population() {
+    for nsga2 in [deb(10), seshadri(10, 4)] {
+        for budget in [
+            Budget::time(Duration::ZERO),
+            Budget::evaluations(1_000).and_time(Duration::ZERO),
+        ] {
+            let out = run(&nsga2, &zdt1(3), budget, 5);
+            assert_eq!(out.termination, Termination::TimeLimit);
+            assert_eq!((out.iterations, out.evaluations.base), (0, 10));
+            assert_eq!(out.population.len(), 10);
+        }
+    }
+}
+
+/// Two objectives and three constraints, two of them often violated.
+fn three_constraints() -> impl Problem {
+    let bounds = Bounds::new(vec![-1.0, 0.0, -2.0], vec![2.0, 1.0, 2.0]).unwrap();
+    FnProblemWithConstraints::new("three-constraints", bounds, 2, 3, |x, f, g| {
+        f[0] = x[0] * x[0] + x[2].abs();
+        f[1] = (x[0] - 1.0).powi(2) + x[1];
+        g[0] = 0.5 - x[0] - x[1];
+        g[1] = x[2] * x[2] - 0.5;
+        g[2] = -1.0 - x[1];
+    })
+    .unwrap()
+}
+
+#[test]
+fn every_member_keeps_its_own_constraint_values() {
+    // The outcome's g_k, objectives and violations are the problem's own for
+    // every member, recomputed here, at every stage of the run: the rows
+    // move together through survival.
+    let problem = three_constraints();
+    for (nsga2, n) in [(deb(12), 12), (seshadri(12, 7), 12), (deb(22), 22)] {
+        for (budget, seed) in [(n, 1), (n + 1, 2), (200, 3), (1001, 4)] {
+            let mut observer = RecordingObserver::default();
+            let out = nsga2
+                .run(&problem, Budget::evaluations(budget), seed, &mut observer)
+                .unwrap();
+            let populations = observer.records.iter().map(|r| &r.population);
+            for p in populations.chain([&out.population]) {
+                assert_eq!(p.constraint_count(), 3);
+                assert_eq!(p.constraint_matrix().len(), 3 * p.len());
+                let mut e = Evaluation::for_problem(&problem);
+                for i in 0..p.len() {
+                    problem.evaluate(p.decision(i), &mut e).unwrap();
+                    assert_eq!(p.constraints(i), e.constraints(), "member {i}");
+                    assert_eq!(p.objectives(i), e.objectives(), "member {i}");
+                    assert_eq!(p.violation(i), total_violation(e.constraints()));
+                }
+            }
+            // The initial population has infeasible members to check.
+            let initial = &observer.records[0].population;
+            assert!(initial.violations().iter().any(|&v| v > 0.0));
+        }
+    }
+}
+
+#[test]
+fn a_shared_optimizer_gives_the_results_of_a_fresh_one() {
     // One optimizer, problems of different shapes in turn, then concurrently:
-    // every outcome equals the one of a fresh optimizer on a fresh thread
-    // (whose buffers no run has used before).
+    // every outcome equals the one of a fresh optimizer on a fresh thread.
     let shared = deb(14);
     let problems: [&dyn Problem; 3] = [&zdt1(7), &dtlz2(2), &half_plane()];
     let fresh: Vec<Outcome> = problems
@@ -514,7 +680,7 @@ fn reused_buffers_change_no_result() {
             h.join().unwrap();
         }
     });
-    // Changing the flavour or the sorter also starts from clean buffers.
+    // Changing the sorter changes no result either.
     let oracle = shared.clone().with_sort_algorithm(SortAlgorithm::DebFast);
     assert_eq!(
         run(&oracle, problems[0], Budget::evaluations(300), 21),
@@ -523,8 +689,7 @@ fn reused_buffers_change_no_result() {
 }
 
 #[test]
-fn a_run_nested_inside_a_problem_gets_its_own_buffers() {
-    // The inner run needs buffers while the outer run holds the thread's.
+fn a_run_nested_inside_a_problem_is_independent_of_the_outer_run() {
     let inner = deb(4);
     let expected = run(&inner, &zdt1(2), Budget::evaluations(12), 1);
     let nested = FnProblem::new("nested", Bounds::unit(1).unwrap(), 2, move |x, f| {

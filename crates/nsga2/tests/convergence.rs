@@ -68,7 +68,7 @@ struct Hypervolumes {
 
 fn hypervolumes(problem: &dyn BenchmarkProblem, outcomes: &[Outcome]) -> Hypervolumes {
     let reference = problem.reference_point();
-    let m = problem.objectives();
+    let m = problem.objective_count();
     let median = median(
         outcomes
             .iter()
@@ -198,7 +198,7 @@ fn check_constrained(
         }
     }
     let hv = hypervolumes(problem, &outcomes);
-    let m = problem.objectives();
+    let m = problem.objective_count();
     let (ideal, nadir) = (problem.ideal_point(), problem.nadir_point());
     let normalise = |points: &[f64]| -> Vec<f64> {
         points
