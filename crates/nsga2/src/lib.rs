@@ -51,12 +51,11 @@
 #![forbid(unsafe_code)]
 
 // Reading order, each module using only those before it: `error`, `params`,
-// `root` and `operators`, `selection`, `survival`, `algorithm`.
+// `operators`, `selection`, `survival`, `algorithm`.
 mod algorithm;
 mod error;
 mod operators;
 mod params;
-mod root;
 mod selection;
 mod survival;
 
