@@ -173,7 +173,10 @@ impl Solver for Nsga2 {
     }
 
     /// One generation: children, their evaluation (until the budget refuses
-    /// one), survival.
+    /// one), survival. All the children are made first, as in the reference
+    /// codes; those the budget refuses are never evaluated and take no part
+    /// in survival, and the draws spent on them come after the run's last
+    /// evaluation, so they change nothing (\[LN5\]).
     fn step(&self, state: &mut Nsga2State, ctx: &mut Context<'_>) -> Result<Step, OptimizeError> {
         let bounds = ctx.problem().bounds();
         let made = match self.params.flavor() {

@@ -263,7 +263,18 @@ fn check_probability(field: &'static str, value: f64) -> Result<(), Nsga2Error> 
     }
 }
 
-/// Checked NSGA-II parameters (from [`Nsga2Params::check`]).
+/// Checked NSGA-II parameters (from [`Nsga2Params::check`]), with the
+/// flavour's defaults resolved.
+///
+/// ```
+/// use loft_nsga2::{Nsga2Flavor, Nsga2Params};
+/// let seshadri = Nsga2Params::new().population(21).flavor(Nsga2Flavor::seshadri()).check()?;
+/// assert_eq!((seshadri.mating_pool(), seshadri.tournament_size()), (11, 2)); // round(21/2)
+/// assert_eq!((seshadri.min_offspring(), seshadri.max_offspring()), (11, 22));
+/// let deb = Nsga2Params::new().population(20).check()?;
+/// assert_eq!((deb.mating_pool(), deb.min_offspring(), deb.max_offspring()), (20, 20, 20));
+/// # Ok::<(), loft_nsga2::Nsga2Error>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ValidNsga2Params {
     params: Nsga2Params,
