@@ -11,7 +11,8 @@ use rand::Rng;
 
 use crate::error::Nsga2Error;
 use crate::operators::{
-    polynomial_mutation_bounded, polynomial_mutation_unscaled, sbx_bounded, sbx_unbounded,
+    polynomial_mutation_bounded_indexed, polynomial_mutation_unscaled, sbx_bounded_indexed,
+    sbx_unbounded, DistributionIndex,
 };
 use crate::params::{Nsga2Flavor, Nsga2Params, ValidNsga2Params};
 use crate::selection::{
@@ -226,7 +227,8 @@ impl Nsga2 {
     /// then the bounded mutation of every child. Returns `Num`.
     fn deb_children(&self, state: &mut Nsga2State, bounds: &Bounds, rng: &mut LoftRng) -> usize {
         let (n, d) = (state.population, state.dimension);
-        let (eta_c, eta_m) = (self.params.crossover_eta(), self.params.mutation_eta());
+        let eta_c = DistributionIndex::new(self.params.crossover_eta());
+        let eta_m = DistributionIndex::new(self.params.mutation_eta());
         let p_c = self.params.crossover_probability();
         let p_m = self.params.mutation_probability_for(d);
         let Breeding {
@@ -242,10 +244,10 @@ impl Nsga2 {
             let p2 = deb_tournament(ranked, c, e, rng);
             let (c1, c2) = children[2 * pair * d..(2 * pair + 2) * d].split_at_mut(d);
             let (p1, p2) = (row(parents, p1, d), row(parents, p2, d));
-            sbx_bounded(p1, p2, bounds, eta_c, p_c, c1, c2, rng);
+            sbx_bounded_indexed(p1, p2, bounds, &eta_c, p_c, c1, c2, rng);
         }
         for child in children.chunks_exact_mut(d) {
-            polynomial_mutation_bounded(child, bounds, eta_m, p_m, rng);
+            polynomial_mutation_bounded_indexed(child, bounds, &eta_m, p_m, rng);
         }
         n
     }

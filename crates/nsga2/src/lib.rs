@@ -51,11 +51,12 @@
 #![forbid(unsafe_code)]
 
 // Reading order, each module using only those before it: `error`, `params`,
-// `operators`, `selection`, `survival`, `algorithm`.
+// `root` and `operators`, `selection`, `survival`, `algorithm`.
 mod algorithm;
 mod error;
 mod operators;
 mod params;
+mod root;
 mod selection;
 mod survival;
 

@@ -10,12 +10,11 @@
 //! Probabilities given as parameters (`p_c`, `p_m`) are tested with `u < p`
 //! for `u ~ U[0, 1)`, so `p = 0` never and `p = 1` always fires; the fixed
 //! per-variable and child-swap coin flips keep Deb's `u <= 0.5`.
-//!
-//! Powers are `f64::powf`, as the reference codes' `pow` and `^`: `β^−(η+1)`,
-//! `x^(η+1)` and the root `x^(1/(η+1))`.
 
 use loft_core::Bounds;
 use rand::Rng;
+
+use crate::root::root21;
 
 /// Deb's `EPS`: parent values closer than this are not crossed (spec §5.4).
 pub const SBX_EPSILON: f64 = 1e-14;
@@ -23,26 +22,103 @@ pub const SBX_EPSILON: f64 = 1e-14;
 /// Probability that a variable of a crossed pair takes part in SBX (Deb C: 0.5).
 pub const SBX_VARIABLE_PROBABILITY: f64 = 0.5;
 
+/// The powers of a distribution index `η` that the operators need,
+/// precomputed once per operator call (once per run for the Deb flavour's
+/// `_indexed` operators).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct DistributionIndex {
+    /// `η + 1`.
+    plus_one: f64,
+    /// `η + 1` as an integer, when it is one (η = 20 in the paper and in
+    /// Deb's defaults) and small enough for repeated multiplication.
+    integer: Option<i32>,
+    /// `1 / (η + 1)`.
+    inverse: f64,
+}
+
+impl DistributionIndex {
+    pub(crate) fn new(eta: f64) -> Self {
+        let plus_one = eta + 1.0;
+        let integer = (plus_one <= 64.0 && plus_one == plus_one.trunc()).then_some(plus_one as i32);
+        Self {
+            plus_one,
+            integer,
+            inverse: 1.0 / plus_one,
+        }
+    }
+
+    /// `x^(η + 1)`: for an integer exponent the products of `f64::powi`
+    /// (ten times faster than `powf` here, equal to it to a few ulps), `powf`
+    /// otherwise.
+    #[inline]
+    fn power(&self, x: f64) -> f64 {
+        match self.integer {
+            // η = 20 (Deb's default, Table 2): the binary method's six
+            // products for 21 = 10101₂, as `powi_inline` would multiply.
+            Some(21) => {
+                let x4 = (x * x) * (x * x);
+                let x16 = (x4 * x4) * (x4 * x4);
+                (x * x4) * x16
+            }
+            Some(k) => powi_inline(x, k),
+            None => x.powf(self.plus_one),
+        }
+    }
+
+    /// `x^(1/(η + 1))` for `x >= 0`. For `η = 20` (Deb's default and Table 2)
+    /// [`root21`], within 3 ulps and without libm (\[LN15\]); otherwise
+    /// `exp(ln x / (η + 1))`, about twice as fast as `powf` here and within
+    /// `|ln x|·2⁻⁵³` of it relatively (below `5e-15` for every argument the
+    /// operators produce, `x` in `[2⁻⁵³, 2⁵³]`). `x = 0` gives 0.
+    #[inline]
+    fn root(&self, x: f64) -> f64 {
+        if self.integer == Some(21) {
+            root21(x)
+        } else {
+            (x.ln() * self.inverse).exp()
+        }
+    }
+}
+
+/// `x^k` for `1 <= k`, by the binary method with exactly the products (and
+/// their order) of compiler-builtins' `__powidf2`, which `f64::powi` calls for
+/// an exponent known only at run time: the same value bit for bit, without
+/// the call (the operators take ~1,700 powers per paper-size NSGA-II call).
+#[inline]
+fn powi_inline(mut x: f64, k: i32) -> f64 {
+    debug_assert!(k >= 1);
+    let mut k = k as u32;
+    let mut product = 1.0;
+    loop {
+        if k & 1 != 0 {
+            product *= x;
+        }
+        k >>= 1;
+        if k == 0 {
+            return product;
+        }
+        x *= x;
+    }
+}
+
 /// The spread factor `βq` of bounded SBX for one side (Deb C `crossover.c`):
 /// `α = 2 − β^−(η_c+1)`; `βq = (uα)^(1/(η_c+1))` if `u <= 1/α`, else
 /// `(1/(2 − uα))^(1/(η_c+1))`.
-fn bounded_spread(beta: f64, eta_c: f64, u: f64) -> f64 {
-    let alpha = 2.0 - beta.powf(-(eta_c + 1.0));
-    let root = 1.0 / (eta_c + 1.0);
+#[inline]
+fn bounded_spread(beta: f64, eta_c: &DistributionIndex, u: f64) -> f64 {
+    let alpha = 2.0 - 1.0 / eta_c.power(beta);
     if u * alpha <= 1.0 {
-        (u * alpha).powf(root)
+        eta_c.root(u * alpha)
     } else {
-        (1.0 / (2.0 - u * alpha)).powf(root)
+        eta_c.root(1.0 / (2.0 - u * alpha))
     }
 }
 
 /// Bounded SBX of one variable (Deb C v1.1.6, spec §5.4) with the uniform draw
 /// `u`, the same for both children. Returns `(c1, c2)` clamped to
 /// `[lower, upper]`, where `c1` is the child on the side of the smaller parent
-/// value (before Deb's random child swap). The parents must lie in the
-/// bounds; parents closer than [`SBX_EPSILON`] are returned as they are
-/// (ordered), as Deb does not cross them (the spread factor would divide by
-/// zero).
+/// value (before Deb's random child swap). The parents must differ by more
+/// than [`SBX_EPSILON`] (Deb does not cross closer values) and lie in the bounds.
 ///
 /// ```
 /// use loft_nsga2::sbx_bounded_variable;
@@ -58,11 +134,21 @@ pub fn sbx_bounded_variable(
     eta_c: f64,
     u: f64,
 ) -> (f64, f64) {
+    sbx_bounded_pair(x1, x2, lower, upper, &DistributionIndex::new(eta_c), u)
+}
+
+#[inline]
+fn sbx_bounded_pair(
+    x1: f64,
+    x2: f64,
+    lower: f64,
+    upper: f64,
+    eta_c: &DistributionIndex,
+    u: f64,
+) -> (f64, f64) {
     let (y1, y2) = if x1 < x2 { (x1, x2) } else { (x2, x1) };
+    debug_assert!(y2 - y1 > SBX_EPSILON);
     let spread = y2 - y1;
-    if spread <= SBX_EPSILON {
-        return (y1, y2);
-    }
     let beta_low = 1.0 + 2.0 * (y1 - lower) / spread;
     let c1 = 0.5 * ((y1 + y2) - bounded_spread(beta_low, eta_c, u) * spread);
     let beta_high = 1.0 + 2.0 * (upper - y2) / spread;
@@ -82,11 +168,15 @@ pub fn sbx_bounded_variable(
 /// assert!((c1 - 0.2048063121).abs() < 1e-9 && (c2 - 0.5951936879).abs() < 1e-9);
 /// ```
 pub fn sbx_unbounded_variable(p1: f64, p2: f64, eta_c: f64, u: f64) -> (f64, f64) {
-    let root = 1.0 / (eta_c + 1.0);
+    sbx_unbounded_pair(p1, p2, &DistributionIndex::new(eta_c), u)
+}
+
+#[inline]
+fn sbx_unbounded_pair(p1: f64, p2: f64, eta_c: &DistributionIndex, u: f64) -> (f64, f64) {
     let beta_q = if u <= 0.5 {
-        (2.0 * u).powf(root)
+        eta_c.root(2.0 * u)
     } else {
-        (1.0 / (2.0 * (1.0 - u))).powf(root)
+        eta_c.root(1.0 / (2.0 * (1.0 - u)))
     };
     let c1 = 0.5 * ((1.0 + beta_q) * p1 + (1.0 - beta_q) * p2);
     let c2 = 0.5 * ((1.0 - beta_q) * p1 + (1.0 + beta_q) * p2);
@@ -110,19 +200,23 @@ pub fn polynomial_mutation_bounded_value(
     eta_m: f64,
     u: f64,
 ) -> f64 {
+    mutate_bounded(y, lower, upper, &DistributionIndex::new(eta_m), u)
+}
+
+#[inline]
+fn mutate_bounded(y: f64, lower: f64, upper: f64, eta_m: &DistributionIndex, u: f64) -> f64 {
     let width = upper - lower;
     if width <= 0.0 {
         return lower;
     }
     let delta1 = (y - lower) / width;
     let delta2 = (upper - y) / width;
-    let root = 1.0 / (eta_m + 1.0);
     let delta_q = if u <= 0.5 {
-        let value = 2.0 * u + (1.0 - 2.0 * u) * (1.0 - delta1).powf(eta_m + 1.0);
-        value.powf(root) - 1.0
+        let value = 2.0 * u + (1.0 - 2.0 * u) * eta_m.power(1.0 - delta1);
+        eta_m.root(value) - 1.0
     } else {
-        let value = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * (1.0 - delta2).powf(eta_m + 1.0);
-        1.0 - value.powf(root)
+        let value = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * eta_m.power(1.0 - delta2);
+        1.0 - eta_m.root(value)
     };
     (y + delta_q * width).clamp(lower, upper)
 }
@@ -138,11 +232,15 @@ pub fn polynomial_mutation_bounded_value(
 /// assert!((y - 0.4573053274).abs() < 1e-9);
 /// ```
 pub fn polynomial_mutation_unscaled_value(y: f64, eta_m: f64, r: f64) -> f64 {
-    let root = 1.0 / (eta_m + 1.0);
+    mutate_unscaled(y, &DistributionIndex::new(eta_m), r)
+}
+
+#[inline]
+fn mutate_unscaled(y: f64, eta_m: &DistributionIndex, r: f64) -> f64 {
     let delta = if r < 0.5 {
-        (2.0 * r).powf(root) - 1.0
+        eta_m.root(2.0 * r) - 1.0
     } else {
-        1.0 - (2.0 * (1.0 - r)).powf(root)
+        1.0 - eta_m.root(2.0 * (1.0 - r))
     };
     y + delta
 }
@@ -179,6 +277,31 @@ pub fn sbx_bounded<R: Rng + ?Sized>(
     child2: &mut [f64],
     rng: &mut R,
 ) {
+    sbx_bounded_indexed(
+        parent1,
+        parent2,
+        bounds,
+        &DistributionIndex::new(eta_c),
+        crossover_probability,
+        child1,
+        child2,
+        rng,
+    );
+}
+
+/// [`sbx_bounded`] with the distribution index's powers computed once per run.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn sbx_bounded_indexed<R: Rng + ?Sized>(
+    parent1: &[f64],
+    parent2: &[f64],
+    bounds: &Bounds,
+    eta_c: &DistributionIndex,
+    crossover_probability: f64,
+    child1: &mut [f64],
+    child2: &mut [f64],
+    rng: &mut R,
+) {
     child1.copy_from_slice(parent1);
     child2.copy_from_slice(parent2);
     if rng.random::<f64>() >= crossover_probability {
@@ -198,7 +321,7 @@ pub fn sbx_bounded<R: Rng + ?Sized>(
             continue;
         }
         let u: f64 = rng.random();
-        let (c1, c2) = sbx_bounded_variable(x1, x2, lower, upper, eta_c, u);
+        let (c1, c2) = sbx_bounded_pair(x1, x2, lower, upper, eta_c, u);
         if rng.random::<f64>() <= 0.5 {
             *child1 = c2;
             *child2 = c1;
@@ -228,13 +351,32 @@ pub fn polynomial_mutation_bounded<R: Rng + ?Sized>(
     mutation_probability: f64,
     rng: &mut R,
 ) {
+    polynomial_mutation_bounded_indexed(
+        x,
+        bounds,
+        &DistributionIndex::new(eta_m),
+        mutation_probability,
+        rng,
+    );
+}
+
+/// [`polynomial_mutation_bounded`] with the distribution index's powers
+/// computed once per run.
+#[inline]
+pub(crate) fn polynomial_mutation_bounded_indexed<R: Rng + ?Sized>(
+    x: &mut [f64],
+    bounds: &Bounds,
+    eta_m: &DistributionIndex,
+    mutation_probability: f64,
+    rng: &mut R,
+) {
     let variables = x.iter_mut().zip(bounds.lower().iter().zip(bounds.upper()));
     for (y, (&lower, &upper)) in variables {
         if rng.random::<f64>() >= mutation_probability {
             continue;
         }
         let u: f64 = rng.random();
-        *y = polynomial_mutation_bounded_value(*y, lower, upper, eta_m, u);
+        *y = mutate_bounded(*y, lower, upper, eta_m, u);
     }
 }
 
@@ -260,9 +402,10 @@ pub fn sbx_unbounded<R: Rng + ?Sized>(
     rng: &mut R,
 ) {
     let (lower, upper) = (bounds.lower(), bounds.upper());
+    let eta_c = DistributionIndex::new(eta_c);
     for i in 0..parent1.len() {
         let u: f64 = rng.random();
-        let (c1, c2) = sbx_unbounded_variable(parent1[i], parent2[i], eta_c, u);
+        let (c1, c2) = sbx_unbounded_pair(parent1[i], parent2[i], &eta_c, u);
         child1[i] = c1.clamp(lower[i], upper[i]);
         child2[i] = c2.clamp(lower[i], upper[i]);
     }
@@ -287,9 +430,10 @@ pub fn polynomial_mutation_unscaled<R: Rng + ?Sized>(
     rng: &mut R,
 ) {
     let (lower, upper) = (bounds.lower(), bounds.upper());
+    let eta_m = DistributionIndex::new(eta_m);
     for (i, y) in x.iter_mut().enumerate() {
         let r: f64 = rng.random();
-        *y = polynomial_mutation_unscaled_value(*y, eta_m, r).clamp(lower[i], upper[i]);
+        *y = mutate_unscaled(*y, &eta_m, r).clamp(lower[i], upper[i]);
     }
 }
 
@@ -356,16 +500,52 @@ mod tests {
     }
 
     #[test]
-    fn parents_too_close_are_not_crossed() {
-        assert_eq!(
-            sbx_bounded_variable(0.5, 0.5, 0.0, 1.0, 20.0, 0.3),
-            (0.5, 0.5)
-        );
-        let close = 0.5 + SBX_EPSILON / 2.0;
-        assert_eq!(
-            sbx_bounded_variable(close, 0.5, 0.0, 1.0, 20.0, 0.9),
-            (0.5, close)
-        );
+    fn fast_powers_agree_with_powf() {
+        for eta in [0.0, 1.0, 2.5, 15.0, 20.0, 63.0, 100.0] {
+            for x in [0.0, 1.1e-16, 1e-9, 0.3, 0.999, 1.0, 1.5, 1e6, 9e15] {
+                let index = DistributionIndex::new(eta);
+                let (p, q) = (index.power(x), x.powf(eta + 1.0));
+                assert!(
+                    p == q || (p - q).abs() <= 1e-13 * q.abs(),
+                    "{x}^{eta}+1: {p} vs {q}"
+                );
+                let (r, s) = (index.root(x), x.powf(1.0 / (eta + 1.0)));
+                assert!((r - s).abs() <= 1e-14 * s, "{x}^1/({eta}+1): {r} vs {s}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_power_21_is_powi_bit_for_bit() {
+        let index = DistributionIndex::new(20.0);
+        for x in [
+            0.0,
+            1e-15,
+            0.123_456_789,
+            0.5,
+            0.999_999,
+            1.0,
+            1.000_001,
+            1.5,
+            3.0,
+        ] {
+            let k = std::hint::black_box(21);
+            assert_eq!(index.power(x).to_bits(), x.powi(k).to_bits(), "{x}");
+        }
+    }
+
+    #[test]
+    fn inline_powers_equal_powi_bit_for_bit() {
+        // `black_box` keeps the exponent a run-time value, so `powi` calls
+        // `__powidf2` as it does in the operators.
+        for k in 1..=64 {
+            for x in [
+                0.0, 1e-300, 1.1e-16, 0.3, 0.5, 0.999_999, 1.0, 1.000_001, 1.5, 7.0, 1e10,
+            ] {
+                let k = std::hint::black_box(k);
+                assert_eq!(powi_inline(x, k).to_bits(), x.powi(k).to_bits(), "{x}^{k}");
+            }
+        }
     }
 
     #[test]

@@ -260,21 +260,20 @@ fn value_stability_of_a_tiny_run() {
 }
 
 // Re-pinned when survival began listing the survivors in the Pareto order
-// ([LN14]), and when the operators' powers became plain `powf`, as in Deb's
-// code (the last bits of five values moved).
+// ([LN14]) and the root for η = 20 stopped using libm ([LN15]).
 const PINNED_TINY_RUN: &[u64] = &[
     4555657696126766592,
     4602429814828658683,
     4555657696126766592,
     4602429814828658683,
-    4595223786559332332,
-    4599452035611072697,
-    4571307204806128836,
-    4599634894095629967,
-    4589398077980168545,
-    4599452035611072697,
+    4595223786559332340,
+    4599452035611072696,
+    4571307204806128844,
+    4599634894095629969,
+    4589398077980168553,
+    4599452035611072696,
     4568425153386633088,
-    4602006980519512223,
+    4602006980519512221,
 ];
 
 #[test]

@@ -109,60 +109,66 @@ fn other_flavours_parameters_and_constraints() {
         tournament_size: size,
     };
     let etas = |p: Nsga2Params| p.crossover_eta(7.5).mutation_eta(3.0);
-    let checksums = [
-        checksum(
-            Nsga2Params::paper_table(),
-            &zdt1(5),
-            Budget::unlimited(),
-            1000,
+    let cases = [
+        (
+            checksum(
+                Nsga2Params::paper_table(),
+                &zdt1(5),
+                Budget::unlimited(),
+                1000,
+            ),
+            PINNED_OTHERS[0],
         ),
-        checksum(
-            Nsga2Params::paper_table()
-                .max_generations(None)
-                .flavor(seshadri(Some(7), 3)),
-            &zdt1(5),
-            Budget::evaluations(777),
-            500,
+        (
+            checksum(
+                Nsga2Params::paper_table()
+                    .max_generations(None)
+                    .flavor(seshadri(Some(7), 3)),
+                &zdt1(5),
+                Budget::evaluations(777),
+                500,
+            ),
+            PINNED_OTHERS[1],
         ),
-        checksum(
-            Nsga2Params::new().population(22),
-            &constrained(),
-            Budget::evaluations(1001),
-            300,
+        (
+            checksum(
+                Nsga2Params::new().population(22),
+                &constrained(),
+                Budget::evaluations(1001),
+                300,
+            ),
+            PINNED_OTHERS[2],
         ),
-        checksum(
-            etas(Nsga2Params::new().population(15).flavor(seshadri(None, 2))),
-            &constrained(),
-            Budget::evaluations(1234),
-            300,
+        (
+            checksum(
+                etas(Nsga2Params::new().population(15).flavor(seshadri(None, 2))),
+                &constrained(),
+                Budget::evaluations(1234),
+                300,
+            ),
+            PINNED_OTHERS[3],
         ),
-        checksum(
-            etas(Nsga2Params::new().population(12)).mutation_probability(Some(0.5)),
-            &zdt1(4),
-            Budget::evaluations(601),
-            300,
+        (
+            checksum(
+                etas(Nsga2Params::new().population(12)).mutation_probability(Some(0.5)),
+                &zdt1(4),
+                Budget::evaluations(601),
+                300,
+            ),
+            PINNED_OTHERS[4],
         ),
     ];
-    assert_eq!(checksums, PINNED_OTHERS);
+    for (k, (got, pinned)) in cases.iter().enumerate() {
+        assert_eq!(got, pinned, "case {k}");
+    }
 }
 
-// Re-pinned once, when the operators' powers became plain `powf` as in
-// Deb's reference code (they were libm-free root tables for η = 20,
-// `exp(ln x/(η+1))` otherwise, and the products of `powi`): the last bits of
-// the variation moved, and with them every run; the hypervolume medians and
-// IQRs over 31 seeds on ZDT1 and DTLZ2 did not move beyond their noise. The
-// port to loft-core's driver before it changed no value.
-// Old values (main's code, then the port): 2e0233da8bd4b14d, 92f494063b2908a6,
-// and for `other_flavours_parameters_and_constraints` 1b0ae826f001d09d,
-// 75605000e6bfd41f, d056d9d9fc4c5b4c, 9259b095f88c0f6c, 1202018c0e58a909.
-// Since then the values depend on the platform's `pow`: they are pinned for
-// x86-64 Linux with glibc, the platform of CI (as the flights are).
-const PINNED_EQUAL_BUDGET: &str = "e80640dc74557217";
-const PINNED_ZDT1_30: &str = "b275a38fc72d9f53";
+const PINNED_EQUAL_BUDGET: &str = "2e0233da8bd4b14d";
+const PINNED_ZDT1_30: &str = "92f494063b2908a6";
 const PINNED_OTHERS: [&str; 5] = [
-    "44ec27aca943fb31",
-    "d97c525ced9a18a6",
-    "0a131ffd14c64bba",
-    "adee3746854bb545",
-    "1f4780c45f4f6504",
+    "1b0ae826f001d09d",
+    "75605000e6bfd41f",
+    "d056d9d9fc4c5b4c",
+    "9259b095f88c0f6c",
+    "1202018c0e58a909",
 ];
