@@ -67,6 +67,10 @@ pub mod seeding;
 mod solver;
 pub mod stopping;
 
+/// The `rand` crate loft is built on (its traits appear in the seeding and
+/// operator APIs), re-exported so that a user's code names the same version.
+pub use rand;
+
 pub use bounds::Bounds;
 pub use budget::Budget;
 pub use error::{EvaluationError, OptimizeError, ProblemError};

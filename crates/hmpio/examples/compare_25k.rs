@@ -24,7 +24,7 @@ fn indicators(
     problem: &dyn BenchmarkProblem,
     front: &[f64],
 ) -> Result<(f64, f64), Box<dyn std::error::Error>> {
-    let m = problem.objectives();
+    let m = problem.objective_count();
     let hv = hypervolume(front, m, &problem.reference_point())?;
     let igd = if front.is_empty() {
         f64::INFINITY
@@ -58,7 +58,7 @@ fn random_search(
     seed: u64,
 ) -> Result<(f64, f64, u64), Box<dyn std::error::Error>> {
     let mut rng = rng_from_seed(seed);
-    let m = problem.objectives();
+    let m = problem.objective_count();
     let mut x = vec![0.0; problem.dimension()];
     let mut e = Evaluation::for_problem(problem);
     let (mut objectives, mut violations) = (Vec::new(), Vec::new());
