@@ -1,23 +1,44 @@
 //! Two optimizers that need no optimizer crate: the paper's constant initial weights
 //! (the no-optimization baseline every comparison shows) and uniform random search.
+//!
+//! Both are [`Solver`]s, so the [`Executor`](loft_core::Executor) runs them and
+//! builds their outcome, first front included, as for every optimizer of loft.
+//! Both have a fixed schedule ([`Solver::schedule`]): a budget they cannot honour
+//! exactly is refused before anything is evaluated.
 
 use loft_core::{
-    rng_from_seed, Budget, Evaluator, IterationView, Observer, OptimizeError, Optimizer, Outcome,
-    Population, Problem,
+    Context, OptimizeError, Population, PopulationRef, Problem, Schedule, Solver, Step,
 };
 
 /// The no-optimization baseline: evaluates the single candidate `w = value` in every
 /// component (clamped to the bounds) and returns it. With the default `value = 1` this
 /// is the paper's initial weight vector `w_i = [1, …, 1]`. Name `"constant"`.
 ///
+/// **Budgets.** Its schedule is one evaluation, the initial population
+/// (iteration 0), and no iteration after it. `Budget::unlimited()` and
+/// `Budget::evaluations(1)` run it; `Budget::iterations(0)` too (the initial
+/// population only). A budget of more evaluations or iterations is refused with
+/// [`OptimizeError::ScheduleTooShort`] (it would silently do less than asked), and
+/// `Budget::evaluations(0)` with [`OptimizeError::BudgetTooSmall`].
+///
+/// (With `Budget::unlimited()` the executor still takes one step after the initial
+/// population, as it cannot learn from a solver that its schedule ends at iteration
+/// 0; the step evaluates nothing and ends the schedule, so the outcome reports
+/// `iterations = 1`. The population, the evaluations and every flight are the same
+/// whatever the budget.)
+///
 /// ```
-/// use loft_core::{Budget, NoopObserver, Optimizer};
+/// use loft_core::{Budget, NoopObserver, OptimizeError, Optimizer};
 /// use loft_flock::{ConstantWeights, DecisionProblem, Scenario};
 /// let scenario = Scenario::paper();
 /// let problem = DecisionProblem::new(&scenario, &scenario.uavs, 2, 0.0)?;
-/// let out = ConstantWeights::new().run(&problem, Budget::evaluations(780), 0, &mut NoopObserver)?;
+/// let out = ConstantWeights::new().run(&problem, Budget::unlimited(), 0, &mut NoopObserver)?;
 /// assert_eq!(out.population.decision(0), &[1.0; 5]);
 /// assert_eq!(out.evaluations.base, 1);
+/// assert_eq!(out.first_front, [0]);
+/// // 780 evaluations cannot be honoured by a one-evaluation schedule.
+/// let refused = ConstantWeights::new().run(&problem, Budget::evaluations(780), 0, &mut NoopObserver);
+/// assert!(matches!(refused, Err(OptimizeError::ScheduleTooShort { schedule_evaluations: 1, .. })));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,50 +69,72 @@ impl ConstantWeights {
     }
 }
 
-impl Optimizer for ConstantWeights {
+impl Solver for ConstantWeights {
+    type State = Population;
+
     fn name(&self) -> &str {
         "constant"
     }
 
-    fn run(
-        &self,
-        problem: &dyn Problem,
-        budget: Budget,
-        _seed: u64,
-        observer: &mut dyn Observer,
-    ) -> Result<Outcome, OptimizeError> {
-        if budget.max_evaluations == Some(0) || budget.max_iterations == Some(0) {
-            return Err(OptimizeError::BudgetTooSmall {
-                optimizer: self.name().to_string(),
-                needed: 1,
-                given: 0,
-            });
-        }
-        let mut evaluator = Evaluator::new(problem)?;
-        let (d, m) = (problem.dimension(), problem.objectives());
+    fn initial_evaluations(&self, _problem: &dyn Problem) -> u64 {
+        1
+    }
+
+    fn schedule(&self, _problem: &dyn Problem) -> Option<Schedule> {
+        Some(Schedule {
+            evaluations: 1,
+            iterations: 0,
+            resize_hint: "it evaluates its one candidate: fly it with `Budget::unlimited()` \
+                          (or `Budget::evaluations(1)`)"
+                .to_string(),
+        })
+    }
+
+    /// Evaluates the candidate: the whole schedule.
+    fn init(&self, ctx: &mut Context<'_>) -> Result<Population, OptimizeError> {
+        let problem = ctx.problem();
+        let (d, m, c) = (
+            problem.dimension(),
+            problem.objective_count(),
+            problem.constraint_count(),
+        );
         let bounds = problem.bounds();
         let x: Vec<f64> = (0..d).map(|j| bounds.clamp(j, self.value)).collect();
-        let mut f = vec![0.0; m];
-        let cv = evaluator.evaluate_to(&x, &mut f)?;
-        let mut population = Population::with_capacity(d, m, 1);
-        population.push(&x, &f, cv);
-        observer.observe(&IterationView::of_population(
-            1,
-            evaluator.counts(),
-            &population,
-        ));
-        Ok(Outcome {
-            population,
-            first_front: vec![0],
-            evaluations: evaluator.counts(),
-            iterations: 1,
-        })
+        let (mut f, mut g) = (vec![0.0; m], vec![0.0; c]);
+        let violation = ctx.evaluator.evaluate(&x, &mut f, &mut g)?;
+        let mut population = Population::with_capacity(d, m, c, 1);
+        population.push(&x, &f, &g, violation);
+        Ok(population)
+    }
+
+    /// Nothing is left to do after the initial population.
+    fn step(
+        &self,
+        _population: &mut Population,
+        _ctx: &mut Context<'_>,
+    ) -> Result<Step, OptimizeError> {
+        Ok(Step::Finished)
+    }
+
+    fn population<'s>(&self, population: &'s Population) -> PopulationRef<'s> {
+        PopulationRef::of(population)
     }
 }
 
-/// Uniform random search: `samples` uniform candidates (fewer if the budget caps the
-/// evaluations), returned with their first front under constrained domination.
-/// Name `"random"`. Default 780 samples (the paper's per-decision budget).
+/// Uniform random search: `samples` uniform candidates, one per iteration (the
+/// first is the initial population, iteration 0), all kept; the outcome's first
+/// front is theirs under constrained domination. Name `"random"`. Default 780
+/// samples (the paper's per-decision budget).
+///
+/// **Budgets.** Its schedule is `samples` evaluations in `samples - 1` iterations.
+/// `Budget::evaluations(n)` draws exactly `n` samples, for any `1 <= n <= samples`;
+/// `Budget::iterations(k)` draws `k + 1`; `Budget::unlimited()` draws `samples`.
+/// A budget beyond the schedule is refused with
+/// [`OptimizeError::ScheduleTooShort`] (size it with `RandomSearch::new(n)`), a
+/// budget of 0 evaluations with [`OptimizeError::BudgetTooSmall`], and
+/// `RandomSearch::new(0)` (no sample at all) with `ScheduleTooShort` whatever the
+/// budget. The samples are the first `n` of the seed's sequence, so a smaller
+/// budget draws a prefix of a larger one's samples.
 ///
 /// ```
 /// use loft_core::{Budget, NoopObserver, Optimizer};
@@ -99,8 +142,9 @@ impl Optimizer for ConstantWeights {
 /// let scenario = Scenario::paper();
 /// let problem = DecisionProblem::new(&scenario, &scenario.uavs, 2, 0.0)?;
 /// let out = RandomSearch::new(100).run(&problem, Budget::evaluations(60), 7, &mut NoopObserver)?;
-/// assert_eq!(out.population.len(), 60);
+/// assert_eq!((out.population.len(), out.evaluations.base), (60, 60));
 /// assert!(!out.first_front.is_empty());
+/// assert!(RandomSearch::new(100).run(&problem, Budget::evaluations(101), 7, &mut NoopObserver).is_err());
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -115,110 +159,131 @@ impl Default for RandomSearch {
 }
 
 impl RandomSearch {
-    /// Random search drawing at most `samples` candidates.
+    /// Random search drawing `samples` candidates (its whole schedule).
     pub fn new(samples: u64) -> Self {
         Self { samples }
     }
 
-    /// The number of samples drawn with an unlimited budget.
+    /// The number of samples of the schedule (drawn with an unlimited budget).
     pub fn samples(&self) -> u64 {
         self.samples
     }
+
+    /// Draws and evaluates one sample, appending it to the population.
+    fn sample(
+        &self,
+        state: &mut RandomSearchState,
+        ctx: &mut Context<'_>,
+    ) -> Result<(), OptimizeError> {
+        ctx.problem()
+            .bounds()
+            .sample_into(&mut ctx.rng, &mut state.x);
+        let violation = ctx.evaluator.evaluate(&state.x, &mut state.f, &mut state.g)?;
+        state.population.push(&state.x, &state.f, &state.g, violation);
+        Ok(())
+    }
+
+    /// Whether every sample of the schedule is drawn.
+    fn complete(&self, state: &RandomSearchState) -> bool {
+        state.population.len() as u64 >= self.samples
+    }
 }
 
-impl Optimizer for RandomSearch {
+/// The state of a [`RandomSearch`] run: the samples drawn so far and the rows
+/// the next one is drawn and evaluated into.
+#[derive(Debug, Clone)]
+pub struct RandomSearchState {
+    population: Population,
+    x: Vec<f64>,
+    f: Vec<f64>,
+    g: Vec<f64>,
+}
+
+impl Solver for RandomSearch {
+    type State = RandomSearchState;
+
     fn name(&self) -> &str {
         "random"
     }
 
-    fn run(
-        &self,
-        problem: &dyn Problem,
-        budget: Budget,
-        seed: u64,
-        observer: &mut dyn Observer,
-    ) -> Result<Outcome, OptimizeError> {
-        let n = budget
-            .max_evaluations
-            .map_or(self.samples, |cap| cap.min(self.samples));
-        if n == 0 || budget.max_iterations == Some(0) {
-            return Err(OptimizeError::BudgetTooSmall {
-                optimizer: self.name().to_string(),
-                needed: 1,
-                given: 0,
-            });
-        }
-        let mut evaluator = Evaluator::new(problem)?;
-        let mut rng = rng_from_seed(seed);
-        let (d, m) = (problem.dimension(), problem.objectives());
-        let mut population = Population::with_capacity(d, m, n as usize);
-        let (mut x, mut f) = (vec![0.0; d], vec![0.0; m]);
-        for _ in 0..n {
-            problem.bounds().sample_into(&mut rng, &mut x);
-            let cv = evaluator.evaluate_to(&x, &mut f)?;
-            population.push(&x, &f, cv);
-        }
-        observer.observe(&IterationView::of_population(
-            1,
-            evaluator.counts(),
-            &population,
-        ));
-        Ok(Outcome {
-            first_front: constrained_first_front(&population),
-            population,
-            evaluations: evaluator.counts(),
-            iterations: 1,
+    fn initial_evaluations(&self, _problem: &dyn Problem) -> u64 {
+        1
+    }
+
+    fn schedule(&self, _problem: &dyn Problem) -> Option<Schedule> {
+        Some(Schedule {
+            evaluations: self.samples,
+            iterations: self.samples.saturating_sub(1),
+            resize_hint: "draw as many samples as the budget's evaluations: \
+                          `RandomSearch::new(evaluations)`"
+                .to_string(),
         })
     }
-}
 
-/// The first front under Deb's constrained domination (feasible beats infeasible,
-/// smaller violation beats larger, Pareto dominance among the feasible), ascending.
-///
-/// The feasible points are visited in lexicographic objective order, in which no point
-/// can dominate an earlier one, and each is checked against the front found so far
-/// only: O(N (log N + |front| m)).
-pub(crate) fn constrained_first_front(population: &Population) -> Vec<usize> {
-    let n = population.len();
-    let mut feasible: Vec<usize> = (0..n).filter(|&i| population.is_feasible(i)).collect();
-    if feasible.is_empty() {
-        // Among infeasible points only the violation counts: the least-violation ties.
-        let least = (0..n)
-            .map(|i| population.violation(i))
-            .min_by(f64::total_cmp);
-        return match least {
-            Some(v) => (0..n).filter(|&i| population.violation(i) == v).collect(),
-            None => Vec::new(),
-        };
-    }
-    let lexicographic = |a: &usize, b: &usize| {
-        let (fa, fb) = (population.objectives(*a), population.objectives(*b));
-        fa.iter()
-            .zip(fb)
-            .map(|(x, y)| x.total_cmp(y))
-            .find(|o| o.is_ne())
-            .unwrap_or(std::cmp::Ordering::Equal)
-            .then(a.cmp(b))
-    };
-    feasible.sort_by(lexicographic);
-    let dominates = |a: usize, b: usize| {
-        let (fa, fb) = (population.objectives(a), population.objectives(b));
-        fa.iter().zip(fb).all(|(x, y)| x <= y) && fa.iter().zip(fb).any(|(x, y)| x < y)
-    };
-    let mut front: Vec<usize> = Vec::new();
-    for &i in &feasible {
-        if !front.iter().any(|&f| dominates(f, i)) {
-            front.push(i);
+    /// The first sample.
+    fn init(&self, ctx: &mut Context<'_>) -> Result<RandomSearchState, OptimizeError> {
+        if self.samples == 0 {
+            // The executor's budget checks pass an empty schedule with an
+            // unlimited budget; there is nothing to return.
+            return Err(OptimizeError::ScheduleTooShort {
+                optimizer: Solver::name(self).to_string(),
+                schedule_evaluations: 0,
+                schedule_iterations: 0,
+                requested: "at least the initial sample".to_string(),
+                hint: "`RandomSearch::new(0)` draws no sample; give it at least 1".to_string(),
+            });
         }
+        let problem = ctx.problem();
+        let (d, m, c) = (
+            problem.dimension(),
+            problem.objective_count(),
+            problem.constraint_count(),
+        );
+        // Room for the samples this run draws (a huge schedule grows as it goes).
+        let expected = ctx
+            .evaluator
+            .remaining()
+            .map_or(self.samples, |left| left.min(self.samples));
+        let capacity = usize::try_from(expected.min(1 << 16)).unwrap_or(0);
+        let mut state = RandomSearchState {
+            population: Population::with_capacity(d, m, c, capacity),
+            x: vec![0.0; d],
+            f: vec![0.0; m],
+            g: vec![0.0; c],
+        };
+        self.sample(&mut state, ctx)?;
+        Ok(state)
     }
-    front.sort_unstable();
-    front
+
+    /// One more sample; the schedule ends with the `samples`-th.
+    fn step(
+        &self,
+        state: &mut RandomSearchState,
+        ctx: &mut Context<'_>,
+    ) -> Result<Step, OptimizeError> {
+        if !self.complete(state) {
+            // A refusal by the budget ends the run with the samples so far.
+            self.sample(state, ctx)?;
+        }
+        Ok(if self.complete(state) {
+            Step::Finished
+        } else {
+            Step::Continue
+        })
+    }
+
+    fn population<'s>(&self, state: &'s RandomSearchState) -> PopulationRef<'s> {
+        PopulationRef::of(&state.population)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use loft_core::{Bounds, FnProblemWithConstraints, NoopObserver, RecordingObserver};
+    use loft_core::{
+        Bounds, Budget, FnProblemWithConstraints, NoopObserver, Optimizer, RecordingObserver,
+        Termination,
+    };
 
     type Constraint = fn(&[f64], &mut [f64], &mut [f64]);
 
@@ -241,16 +306,46 @@ mod tests {
             .unwrap();
         assert_eq!(out.population.decision(0), &[1.0]); // clamped to the bounds
         assert_eq!(out.population.objectives(0), &[1.0, 0.0]);
+        assert_eq!(out.population.constraints(0), &[-0.75]);
         assert_eq!(out.evaluations.total(), 1);
-        assert_eq!(rec.snapshots.len(), 1);
-        assert!(matches!(
-            ConstantWeights::new().run(&p, Budget::evaluations(0), 0, &mut NoopObserver),
-            Err(OptimizeError::BudgetTooSmall { .. })
-        ));
+        assert_eq!(out.first_front, [0]);
+        assert_eq!(out.termination, Termination::ScheduleComplete);
+        // The initial population, then the step that ends the schedule.
+        assert_eq!(rec.records.len(), 2);
+        assert_eq!(rec.records[0].population, out.population);
+        // Budgets its one-evaluation schedule honours give the same outcome.
+        for budget in [Budget::evaluations(1), Budget::iterations(0)] {
+            let o = ConstantWeights::with_value(7.0)
+                .run(&p, budget, 3, &mut NoopObserver)
+                .unwrap();
+            assert_eq!((&o.population, o.iterations), (&out.population, 0));
+        }
     }
 
     #[test]
-    fn random_search_respects_the_budget_and_is_reproducible() {
+    fn constant_weights_refuse_budgets_they_cannot_honour() {
+        let p = problem();
+        let run = |budget| ConstantWeights::new().run(&p, budget, 0, &mut NoopObserver);
+        assert!(matches!(
+            run(Budget::evaluations(0)),
+            Err(OptimizeError::BudgetTooSmall {
+                needed: 1,
+                given: 0,
+                ..
+            })
+        ));
+        for budget in [Budget::evaluations(2), Budget::iterations(1)] {
+            match run(budget) {
+                Err(e @ OptimizeError::ScheduleTooShort { .. }) => {
+                    assert!(e.to_string().contains("Budget::unlimited()"), "{e}");
+                }
+                other => panic!("{budget:?}: {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn random_search_is_exact_and_reproducible() {
         let p = problem();
         let rs = RandomSearch::new(50);
         let a = rs
@@ -259,52 +354,84 @@ mod tests {
         let b = rs
             .run(&p, Budget::evaluations(30), 11, &mut NoopObserver)
             .unwrap();
-        let c = rs
-            .run(&p, Budget::unlimited(), 11, &mut NoopObserver)
-            .unwrap();
+        let c = rs.run(&p, Budget::unlimited(), 11, &mut NoopObserver).unwrap();
         assert_eq!(a, b);
-        assert_eq!(a.evaluations.base, 30);
-        assert_eq!(c.evaluations.base, 50);
+        assert_eq!((a.evaluations.base, a.population.len()), (30, 30));
+        assert_eq!((a.iterations, a.termination), (29, Termination::EvaluationBudget));
+        assert_eq!((c.evaluations.base, c.iterations), (50, 49));
+        assert_eq!(c.termination, Termination::ScheduleComplete);
+        // A smaller budget draws a prefix of the same samples.
+        assert_eq!(
+            a.population.decision_matrix(),
+            &c.population.decision_matrix()[..30]
+        );
         // Every feasible point of the line problem is non-dominated.
         let feasible: Vec<usize> = (0..30).filter(|&i| a.population.is_feasible(i)).collect();
         assert!(!feasible.is_empty());
         assert_eq!(a.first_front, feasible);
-    }
-
-    proptest::proptest! {
-        #[test]
-        fn fast_front_equals_the_quadratic_definition(
-            rows in proptest::collection::vec((0u8..6, 0u8..6, 0u8..3), 1..40)
-        ) {
-            // Small integer values: many ties and duplicates on purpose.
-            let mut pop = Population::new(1, 2);
-            for (a, b, c) in &rows {
-                let cv = f64::from(*c);
-                pop.push(&[0.0], &[f64::from(*a), f64::from(*b)], cv);
-            }
-            let dominates = |a: usize, b: usize| -> bool {
-                let (va, vb) = (pop.violation(a), pop.violation(b));
-                if va > 0.0 || vb > 0.0 {
-                    return va < vb;
-                }
-                let (fa, fb) = (pop.objectives(a), pop.objectives(b));
-                fa.iter().zip(fb).all(|(x, y)| x <= y) && fa.iter().zip(fb).any(|(x, y)| x < y)
-            };
-            let brute: Vec<usize> = (0..pop.len())
-                .filter(|&i| !(0..pop.len()).any(|j| j != i && dominates(j, i)))
-                .collect();
-            proptest::prop_assert_eq!(constrained_first_front(&pop), brute);
-        }
+        // Iterations count after the first sample.
+        let d = rs
+            .run(&p, Budget::iterations(4), 11, &mut NoopObserver)
+            .unwrap();
+        assert_eq!((d.evaluations.base, d.iterations), (5, 4));
     }
 
     #[test]
-    fn constrained_front_prefers_least_violation_when_nothing_is_feasible() {
-        let mut pop = Population::new(1, 2);
-        pop.push(&[0.0], &[0.0, 0.0], 2.0);
-        pop.push(&[0.1], &[5.0, 5.0], 1.0);
-        pop.push(&[0.2], &[4.0, 4.0], 1.0);
-        assert_eq!(constrained_first_front(&pop), vec![1, 2]);
-        pop.push(&[0.3], &[9.0, 9.0], 0.0);
-        assert_eq!(constrained_first_front(&pop), vec![3]);
+    fn random_search_refuses_budgets_beyond_its_schedule() {
+        let p = problem();
+        for (rs, budget) in [
+            (RandomSearch::new(50), Budget::evaluations(51)),
+            (RandomSearch::new(50), Budget::iterations(50)),
+            (RandomSearch::new(0), Budget::unlimited()),
+            (RandomSearch::new(0), Budget::evaluations(1)),
+        ] {
+            assert!(
+                matches!(
+                    rs.run(&p, budget, 0, &mut NoopObserver),
+                    Err(OptimizeError::ScheduleTooShort { .. })
+                ),
+                "{rs:?} {budget:?}"
+            );
+        }
+        assert!(matches!(
+            RandomSearch::new(50).run(&p, Budget::evaluations(0), 0, &mut NoopObserver),
+            Err(OptimizeError::BudgetTooSmall { .. })
+        ));
+        // One sample is the whole schedule.
+        let one = RandomSearch::new(1)
+            .run(&p, Budget::unlimited(), 0, &mut NoopObserver)
+            .unwrap();
+        assert_eq!(one.evaluations.base, 1);
+    }
+
+    proptest::proptest! {
+        /// `Budget::evaluations(n)` is exact for every `n` the schedule covers,
+        /// with or without an iteration cap it does not reach, and the observers
+        /// see one sample more per iteration.
+        #[test]
+        fn random_search_evaluations_are_exact_for_every_budget(
+            samples in 1u64..120,
+            fraction in 0.0f64..=1.0,
+            seed in proptest::prelude::any::<u64>(),
+            with_iterations in proptest::prelude::any::<bool>(),
+        ) {
+            let n = 1 + ((samples - 1) as f64 * fraction).round() as u64;
+            let mut budget = Budget::evaluations(n);
+            if with_iterations {
+                budget = budget.and_iterations(samples);
+            }
+            let mut rec = RecordingObserver::default();
+            let out = RandomSearch::new(samples).run(&problem(), budget, seed, &mut rec).unwrap();
+            proptest::prop_assert_eq!(out.evaluations.base, n);
+            proptest::prop_assert_eq!(out.evaluations.recreations, 0);
+            proptest::prop_assert_eq!(out.population.len() as u64, n);
+            proptest::prop_assert_eq!(out.iterations, n - 1);
+            proptest::prop_assert_eq!(rec.records.len() as u64, n);
+            for (k, record) in rec.records.iter().enumerate() {
+                proptest::prop_assert_eq!(record.iteration, k as u64);
+                proptest::prop_assert_eq!(record.population.len(), k + 1);
+                proptest::prop_assert_eq!(record.evaluations.base, k as u64 + 1);
+            }
+        }
     }
 }

@@ -12,32 +12,8 @@ use crate::limits::{MAX_ANGLE, MAX_SPEED, MAX_STATE_COORDINATE};
 use crate::model::UavState;
 use crate::perception::{perceive, Obstacle, Perception};
 use crate::prediction::{Horizontal, Predictor};
-use crate::scenario::{NeighbourPrediction, Scenario, WeightLayout};
-
-/// Weights of the second objective (Eq. 13).
-///
-/// `ObjectiveParams::default()` = `ObjectiveParams::paper()`: `f1 = f2 = 1`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct ObjectiveParams {
-    /// `f1`: weight of the flocking-geometry term of Eq. 13.
-    pub f1: f64,
-    /// `f2`: weight of the velocity-alignment term of Eq. 13.
-    pub f2: f64,
-}
-
-impl Default for ObjectiveParams {
-    fn default() -> Self {
-        Self::paper()
-    }
-}
-
-impl ObjectiveParams {
-    /// The paper's values (§6).
-    pub fn paper() -> Self {
-        Self { f1: 1.0, f2: 1.0 }
-    }
-}
+use crate::scenario::Scenario;
+use crate::settings::{NeighbourPrediction, ObjectiveParams, WeightLayout};
 
 /// The four criteria of one candidate (Eqs. 12–15) and its graded violation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -208,10 +184,10 @@ impl DecisionProblem {
                 NeighbourPrediction::Frozen => [s.x, s.y],
             })
             .collect();
-        let bounds = Bounds::unit(dimension).map_err(|_| FlockError::UavOutOfRange {
-            uav,
-            uavs: states.len(),
-        })?;
+        // `dimension >= 1` (the UAV itself), so the unit box always exists; the
+        // error is kept typed rather than assumed away.
+        let bounds =
+            Bounds::unit(dimension).map_err(|source| FlockError::Problem { uav, source })?;
         Ok(Self {
             name: format!("uav{uav}-decision"),
             uav,
@@ -452,18 +428,21 @@ impl Problem for DecisionProblem {
             }
             .into());
         }
-        let costs = self.costs_of(&self.predictor.horizontal_end(x));
         let (f, g) = out.split_mut();
-        if f.len() != 2 || g.len() != 1 {
-            return Err(EvaluationError::Failed {
-                problem: self.name.clone(),
-                message: format!(
-                    "evaluation buffer has {} objectives and {} constraints; 2 and 1 are needed",
-                    f.len(),
-                    g.len()
-                ),
-            });
+        // A buffer not sized for this problem is a caller's shape error, reported
+        // as the evaluator reports rows of the wrong shape.
+        for (what, expected, got) in [("objective count", 2, f.len()), ("constraint count", 1, g.len())] {
+            if got != expected {
+                return Err(ProblemError::ShapeChanged {
+                    problem: self.name.clone(),
+                    what,
+                    expected,
+                    got,
+                }
+                .into());
+            }
         }
+        let costs = self.costs_of(&self.predictor.horizontal_end(x));
         f[0] = costs.cost1;
         f[1] = costs.cost2;
         g[0] = costs.cv;

@@ -4,7 +4,7 @@ use std::fmt;
 use std::io;
 use std::path::PathBuf;
 
-use loft_core::OptimizeError;
+use loft_core::{OptimizeError, ProblemError};
 use thiserror::Error;
 
 /// A scenario that cannot be flown, naming the offending field and value.
@@ -178,6 +178,27 @@ pub enum ScenarioError {
 }
 
 /// A flight or a decision that could not be completed.
+///
+/// A variant that wraps a lower error keeps it as its
+/// [`source`](std::error::Error::source) and does not repeat it in its own
+/// message: print the whole chain (each error's message, then its source's)
+/// to see the cause.
+///
+/// ```
+/// use loft_core::Budget;
+/// use loft_flock::{fly, FlockError, RandomSearch, Scenario};
+/// let err = fly(&Scenario::paper(), &RandomSearch::new(10), Budget::evaluations(20), 0).unwrap_err();
+/// assert!(matches!(err, FlockError::Optimizer { step: 0, uav: 0, .. }));
+/// let mut chain = vec![err.to_string()];
+/// let mut source = std::error::Error::source(&err);
+/// while let Some(e) = source {
+///     chain.push(e.to_string());
+///     source = e.source();
+/// }
+/// assert_eq!(chain[0], "optimizer `random` failed at step 0 for UAV 0");
+/// assert!(chain[1].starts_with("`random` runs a fixed schedule of 10 base evaluations"));
+/// assert_eq!(chain.len(), 2); // the cause is printed once
+/// ```
 #[derive(Error, Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum FlockError {
@@ -185,7 +206,7 @@ pub enum FlockError {
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
     /// The optimizer failed on a decision problem.
-    #[error("optimizer `{optimizer}` failed at step {step} for UAV {uav}: {source}")]
+    #[error("optimizer `{optimizer}` failed at step {step} for UAV {uav}")]
     Optimizer {
         /// The optimizer's name.
         optimizer: String,
@@ -199,7 +220,7 @@ pub enum FlockError {
     },
     /// The optimizer returned an outcome that cannot be flown: one Eq. 24 cannot
     /// choose from, or whose chosen weights are not a point of the decision space.
-    #[error("optimizer `{optimizer}` returned an unusable outcome at step {step} for UAV {uav}: {reason}")]
+    #[error("optimizer `{optimizer}` returned an unusable outcome at step {step} for UAV {uav}")]
     UnusableOutcome {
         /// The optimizer's name.
         optimizer: String,
@@ -224,6 +245,16 @@ pub enum FlockError {
         estimated_bytes: u64,
         /// The limit (bytes).
         max_bytes: u64,
+    },
+    /// UAV `uav`'s decision problem cannot be built from the swarm state (its
+    /// decision bounds, for one).
+    #[error("the decision problem of UAV {uav} cannot be built")]
+    Problem {
+        /// The UAV (0-based).
+        uav: usize,
+        /// Why.
+        #[source]
+        source: ProblemError,
     },
     /// A UAV index beyond the swarm.
     #[error("UAV {uav} does not exist: the swarm has {uavs} UAVs")]
@@ -290,26 +321,34 @@ pub enum OutcomeDefect {
     },
     /// The population does not have the problem's two objectives (Cost1, Cost2).
     #[error("the population has {got} objectives; the problem (and Eq. 24) has {expected}")]
-    Objectives {
-        /// The problem's objectives (2).
+    ObjectiveCount {
+        /// The problem's objective count (2).
         expected: usize,
         /// The population's.
         got: usize,
     },
-    /// The population's row-major parts disagree in length (e.g. built with
-    /// `Population::from_parts` from ragged vectors).
-    #[error("inconsistent population: {candidates} violations, but {decisions} decision values for dimension {dimension} and {objective_values} objective values for {objectives} objectives")]
+    /// The population does not have the problem's one constraint (`g = CV`).
+    #[error("the population has {got} constraints; the problem has {expected}")]
+    ConstraintCount {
+        /// The problem's constraint count (1).
+        expected: usize,
+        /// The population's.
+        got: usize,
+    },
+    /// A row-major part of the population does not make one row per candidate
+    /// (e.g. a population deserialized from ragged vectors, which
+    /// `Population::from_parts` would refuse).
+    #[error("inconsistent population: {part}: {len} values do not make {candidates} rows of {width}")]
     Inconsistent {
+        /// Which part (`decisions`, `objective values` or `constraint values`).
+        part: &'static str,
+        /// Its length.
+        len: usize,
         /// Candidates (the number of violations).
         candidates: usize,
-        /// Length of the decision matrix.
-        decisions: usize,
-        /// The population's dimension.
-        dimension: usize,
-        /// Length of the objective matrix.
-        objective_values: usize,
-        /// The population's objective count.
-        objectives: usize,
+        /// The row width it should have (the population's dimension, objective
+        /// or constraint count).
+        width: usize,
     },
     /// A first-front index beyond the population.
     #[error("first-front index {index} is outside the population of {len}")]
@@ -357,7 +396,7 @@ pub enum StreamError {
     Flight(#[from] FlockError),
     /// The sink failed to take a step's records (`step < steps`) or the final states
     /// (`step = steps`).
-    #[error("the step sink failed at step {step} of {steps}: {source}")]
+    #[error("the step sink failed at step {step} of {steps}")]
     Sink {
         /// The step whose records were refused (`steps` for the final states).
         step: usize,

@@ -5,12 +5,10 @@ use std::io::{self, Write};
 use loft_core::{Budget, EvaluationCounts};
 use serde::{Deserialize, Serialize};
 
-use crate::errors::FlockError;
-use crate::metrics::{FlightMetrics, UavMetrics};
 use crate::model::UavState;
 use crate::perception::AimRule;
-use crate::scenario::{Scenario, WeightLayout};
-use crate::snapshot::SwarmSnapshot;
+use crate::scenario::Scenario;
+use crate::settings::WeightLayout;
 
 /// One UAV at one control step: its state at `t`, what it perceived, the weights it
 /// chose (Eq. 24) and the predicted criteria of that choice (the state they are
@@ -237,15 +235,6 @@ impl Flight {
             base: self.records.iter().map(|r| r.evaluations).sum(),
             recreations: self.records.iter().map(|r| r.recreations).sum(),
         }
-    }
-
-    /// The swarm frozen at sample `step` (`0..=steps`), for the decision-snapshot
-    /// experiment.
-    ///
-    /// # Errors
-    /// [`FlockError::StepOutOfRange`].
-    pub fn snapshot(&self, step: usize) -> Result<SwarmSnapshot, FlockError> {
-        SwarmSnapshot::from_flight(self, step)
     }
 
     /// Writes the log as CSV, one row per UAV and sample, with a header (the format of
@@ -500,56 +489,6 @@ fn write_joined<'a, W: Write + ?Sized>(
         }
     }
     Ok(())
-}
-
-/// A streamed flight ([`fly_with_sink`](crate::fly_with_sink)): everything of a
-/// [`Flight`] but its records (which went to the sink), with the metrics computed
-/// as it flew.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct FlightSummary {
-    /// The scenario's name.
-    pub scenario: String,
-    /// The optimizer's name.
-    pub optimizer: String,
-    /// The flight's seed.
-    pub seed: u64,
-    /// The per-decision budget.
-    pub budget: Budget,
-    /// Sampling period `ts` (s).
-    pub ts: f64,
-    /// Number of UAVs.
-    pub uavs: usize,
-    /// Number of control steps.
-    pub steps: usize,
-    /// The layout of the records' weights.
-    pub weight_layout: WeightLayout,
-    /// States at `t = steps · ts`.
-    pub final_states: Vec<UavState>,
-    /// Evaluations of the whole flight.
-    pub evaluations: EvaluationCounts,
-    /// The flight metrics under the scenario flown (equal to
-    /// [`Flight::metrics`] of the same flight).
-    pub metrics: FlightMetrics,
-    /// The per-UAV metrics (equal to [`Flight::uav_metrics`]).
-    pub uav_metrics: Vec<UavMetrics>,
-}
-
-impl FlightSummary {
-    /// The [`Flight`] of this summary with `records` (e.g. kept by the sink).
-    pub fn into_flight(self, records: Vec<StepRecord>) -> Flight {
-        Flight {
-            scenario: self.scenario,
-            optimizer: self.optimizer,
-            seed: self.seed,
-            budget: self.budget,
-            ts: self.ts,
-            uavs: self.uavs,
-            steps: self.steps,
-            weight_layout: self.weight_layout,
-            records,
-            final_states: self.final_states,
-        }
-    }
 }
 
 fn aim_name(aim: AimRule) -> &'static str {

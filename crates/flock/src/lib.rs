@@ -67,26 +67,28 @@ mod perception;
 mod prediction;
 mod scenario;
 mod selection;
+mod settings;
 mod simulator;
 mod snapshot;
 
 pub use angles::wrap_angle;
-pub use baselines::{ConstantWeights, RandomSearch};
+pub use baselines::{ConstantWeights, RandomSearch, RandomSearchState};
 pub use control::{autopilot_commands, control_input, dead_zone, ControlParams};
-pub use decision::{DecisionCosts, DecisionProblem, ObjectiveParams, Prediction};
+pub use decision::{DecisionCosts, DecisionProblem, Prediction};
 pub use errors::{FlockError, OutcomeDefect, ScenarioError, StreamError};
-pub use flight::{CostSums, CsvStepLog, Flight, FlightSummary, StepRecord, StepSink};
+pub use flight::{CostSums, CsvStepLog, Flight, StepRecord, StepSink};
 pub use flocking::{flocking_velocity, neighbour_set, FlockingParams};
-pub use metrics::{FlightMetrics, MetricsAccumulator, MetricsSettings, UavMetrics};
+pub use metrics::{FlightMetrics, MetricsAccumulator, UavMetrics};
 pub use model::{advance_with_commands, state_rates, Commands, Integrator, ModelParams, UavState};
 pub use perception::{
     avoidance_velocity, distance_to_sector, perceive, AimRule, AvoidanceParams, GapMetric,
     Obstacle, Perception, SectorAxis,
 };
-pub use scenario::{
-    ControlHold, NeighbourPrediction, OptimizerSettings, Scenario, SimulationSettings, UpdateOrder,
-    WeightLayout, MAX_STEPS, MAX_SUB_STEPS, PAPER_SCENARIO_TOML,
-};
+pub use scenario::{Scenario, MAX_STEPS, MAX_SUB_STEPS, PAPER_SCENARIO_TOML};
 pub use selection::{select_decision, Selection};
-pub use simulator::{fly, fly_with_progress, fly_with_sink, FlightProgress};
+pub use settings::{
+    ControlHold, MetricsSettings, NeighbourPrediction, ObjectiveParams, OptimizerSettings,
+    SimulationSettings, UpdateOrder, WeightLayout,
+};
+pub use simulator::{fly, fly_with_progress, fly_with_sink, FlightProgress, FlightSummary};
 pub use snapshot::SwarmSnapshot;

@@ -12,48 +12,6 @@ use crate::model::UavState;
 use crate::perception::perceive;
 use crate::scenario::Scenario;
 
-/// Settings of the flight metrics.
-///
-/// `MetricsSettings::default()` = `MetricsSettings::paper()`: region IV is where
-/// obstacles 2 and 4 (1-based) and only they are detected; convergence tolerances
-/// `0.25 m/s`, `0.1 rad`, `1 m`, `0.25 m/s`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct MetricsSettings {
-    /// The obstacle set (1-based obstacle numbers, as the paper numbers them) that
-    /// defines "region IV" of the paper's Fig. 4(b): the part of the plane where a
-    /// UAV detects exactly these obstacles. Empty, or naming an obstacle the scenario
-    /// does not have: no region-IV metric.
-    pub region_iv: Vec<usize>,
-    /// Speed convergence: `|V - ‖ve_{1,2}‖| <=` this (m/s).
-    pub speed_tolerance: f64,
-    /// Yaw convergence: `|wrap(ψ - ψ_m)| <=` this (rad).
-    pub yaw_tolerance: f64,
-    /// Altitude convergence: `|h - h_e| <=` this (m).
-    pub altitude_tolerance: f64,
-    /// Altitude-rate convergence: `|λ| <=` this (m/s).
-    pub altitude_rate_tolerance: f64,
-}
-
-impl Default for MetricsSettings {
-    fn default() -> Self {
-        Self::paper()
-    }
-}
-
-impl MetricsSettings {
-    /// The paper's reading (§6 and Fig. 4).
-    pub fn paper() -> Self {
-        Self {
-            region_iv: vec![2, 4],
-            speed_tolerance: 0.25,
-            yaw_tolerance: 0.1,
-            altitude_tolerance: 1.0,
-            altitude_rate_tolerance: 0.25,
-        }
-    }
-}
-
 /// The metrics of one flight: flat numeric fields (`Option` = "never" / undefined).
 /// [`FlightMetrics::fields`] lists them for tabulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

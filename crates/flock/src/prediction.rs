@@ -15,7 +15,7 @@ use crate::angles::wrap_angle;
 use crate::control::{altitude_command, dead_zone, ControlParams};
 use crate::flocking::FlockingParams;
 use crate::model::{vertical_rates, Integrator, ModelParams, UavState};
-use crate::scenario::{ControlHold, NeighbourPrediction, SimulationSettings};
+use crate::settings::{ControlHold, NeighbourPrediction, SimulationSettings};
 
 /// The horizontal state `(x, y, V, ψ)` integrated per candidate.
 pub(crate) type Horizontal = [f64; 4];

@@ -51,10 +51,10 @@ impl std::fmt::Display for SelectionProblem {
 /// ```
 /// use loft_core::Population;
 /// use loft_flock::select_decision;
-/// let mut p = Population::new(1, 2);
-/// p.push(&[0.1], &[-5.0, 3.0], 0.0);
-/// p.push(&[0.2], &[-9.0, 1.0], 0.5); // best Cost2, but infeasible
-/// p.push(&[0.3], &[-4.0, 2.0], 0.0);
+/// let mut p = Population::new(1, 2, 1);
+/// p.push(&[0.1], &[-5.0, 3.0], &[0.0], 0.0);
+/// p.push(&[0.2], &[-9.0, 1.0], &[0.5], 0.5); // best Cost2, but infeasible
+/// p.push(&[0.3], &[-4.0, 2.0], &[-1.0], 0.0);
 /// let s = select_decision(&p, &[0, 2]).unwrap();
 /// assert_eq!((s.index, s.fallback), (2, false));
 /// ```
@@ -123,9 +123,9 @@ mod tests {
     use super::*;
 
     fn population(rows: &[([f64; 2], f64)]) -> Population {
-        let mut p = Population::new(1, 2);
+        let mut p = Population::new(1, 2, 1);
         for (i, (f, cv)) in rows.iter().enumerate() {
-            p.push(&[i as f64], f, *cv);
+            p.push(&[i as f64], f, &[*cv], *cv);
         }
         p
     }
@@ -175,9 +175,9 @@ mod tests {
 
     #[test]
     fn unusable_outcomes_are_refused() {
-        assert_eq!(select_decision(&Population::new(1, 2), &[]), None);
-        let mut single = Population::new(1, 1);
-        single.push(&[0.0], &[1.0], 0.0);
+        assert_eq!(select_decision(&Population::new(1, 2, 1), &[]), None);
+        let mut single = Population::new(1, 1, 0);
+        single.push(&[0.0], &[1.0], &[], 0.0);
         assert_eq!(
             try_select(&single, &[0]),
             Err(SelectionProblem::TooFewObjectives(1))

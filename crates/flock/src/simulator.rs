@@ -8,18 +8,20 @@
 //! independent of the thread count); the seed's sequential order is an option.
 
 use loft_core::{
-    derive_seed, Bounds, Budget, EvaluationCounts, NoopObserver, Optimizer, Population,
+    derive_seed, Bounds, Budget, EvaluationCounts, NoopObserver, Optimizer, Population, Problem,
 };
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 
 use crate::angles::wrap_angle;
 use crate::decision::DecisionProblem;
 use crate::errors::{FlockError, OutcomeDefect, StreamError};
-use crate::flight::{Flight, FlightSummary, StepRecord, StepSink};
+use crate::flight::{Flight, StepRecord, StepSink};
 use crate::limits::MAX_STORED_LOG_BYTES;
-use crate::metrics::MetricsAccumulator;
+use crate::metrics::{FlightMetrics, MetricsAccumulator, UavMetrics};
 use crate::model::UavState;
-use crate::scenario::{Scenario, UpdateOrder, WeightLayout};
+use crate::scenario::Scenario;
+use crate::settings::{UpdateOrder, WeightLayout};
 use crate::selection::{try_select, SelectionProblem};
 
 /// Where a flight is, reported after every control step.
@@ -31,6 +33,56 @@ pub struct FlightProgress {
     pub steps: usize,
     /// Simulated time reached (s).
     pub t: f64,
+}
+
+/// A streamed flight ([`fly_with_sink`](crate::fly_with_sink)): everything of a
+/// [`Flight`] but its records (which went to the sink), with the metrics computed
+/// as it flew.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FlightSummary {
+    /// The scenario's name.
+    pub scenario: String,
+    /// The optimizer's name.
+    pub optimizer: String,
+    /// The flight's seed.
+    pub seed: u64,
+    /// The per-decision budget.
+    pub budget: Budget,
+    /// Sampling period `ts` (s).
+    pub ts: f64,
+    /// Number of UAVs.
+    pub uavs: usize,
+    /// Number of control steps.
+    pub steps: usize,
+    /// The layout of the records' weights.
+    pub weight_layout: WeightLayout,
+    /// States at `t = steps · ts`.
+    pub final_states: Vec<UavState>,
+    /// Evaluations of the whole flight.
+    pub evaluations: EvaluationCounts,
+    /// The flight metrics under the scenario flown (equal to
+    /// [`Flight::metrics`] of the same flight).
+    pub metrics: FlightMetrics,
+    /// The per-UAV metrics (equal to [`Flight::uav_metrics`]).
+    pub uav_metrics: Vec<UavMetrics>,
+}
+
+impl FlightSummary {
+    /// The [`Flight`] of this summary with `records` (e.g. kept by the sink).
+    pub fn into_flight(self, records: Vec<StepRecord>) -> Flight {
+        Flight {
+            scenario: self.scenario,
+            optimizer: self.optimizer,
+            seed: self.seed,
+            budget: self.budget,
+            ts: self.ts,
+            uavs: self.uavs,
+            steps: self.steps,
+            weight_layout: self.weight_layout,
+            records,
+            final_states: self.final_states,
+        }
+    }
 }
 
 /// Flies `scenario` with `optimizer` deciding every UAV's weights at every step
@@ -310,7 +362,7 @@ fn decide(
         unusable(match p {
             SelectionProblem::Empty => OutcomeDefect::EmptyPopulation,
             SelectionProblem::TooFewObjectives(got) => {
-                OutcomeDefect::Objectives { expected: 2, got }
+                OutcomeDefect::ObjectiveCount { expected: 2, got }
             }
             SelectionProblem::FrontIndex(index) => OutcomeDefect::FrontIndex {
                 index,
@@ -319,7 +371,7 @@ fn decide(
         })
     })?;
     let w = population.decision(selection.index);
-    check_weights(selection.index, w, loft_core::Problem::bounds(&problem)).map_err(unusable)?;
+    check_weights(selection.index, w, problem.bounds()).map_err(unusable)?;
     // The real motion is the chosen candidate's prediction (the extra evaluation is
     // not charged to the optimizer's budget).
     let prediction = problem.predict(w)?;
@@ -359,40 +411,49 @@ fn decide(
     Ok((record, prediction.state))
 }
 
-/// The population's shape: the problem's dimension and objective count, and
-/// row-major parts of consistent lengths (a population built with
-/// `Population::from_parts` from ragged vectors would misalign its rows).
+/// The population has the problem's shape (dimension, objective and constraint
+/// counts) and row-major parts of consistent lengths. An outcome built by the
+/// executor always has; a custom [`Optimizer`] may return anything (a
+/// deserialized `Population` is not checked, for one), and a misaligned row
+/// would fly the wrong weights.
 fn check_population(
     population: &Population,
     problem: &DecisionProblem,
 ) -> Result<(), OutcomeDefect> {
-    let expected = loft_core::Problem::dimension(problem);
-    if population.dimension() != expected {
-        return Err(OutcomeDefect::Dimension {
-            expected,
-            got: population.dimension(),
-        });
+    let (expected, got) = (problem.dimension(), population.dimension());
+    if expected != got {
+        return Err(OutcomeDefect::Dimension { expected, got });
     }
-    let objectives = loft_core::Problem::objectives(problem);
-    if population.objective_count() != objectives {
-        return Err(OutcomeDefect::Objectives {
-            expected: objectives,
-            got: population.objective_count(),
-        });
+    let (expected, got) = (problem.objective_count(), population.objective_count());
+    if expected != got {
+        return Err(OutcomeDefect::ObjectiveCount { expected, got });
+    }
+    let (expected, got) = (problem.constraint_count(), population.constraint_count());
+    if expected != got {
+        return Err(OutcomeDefect::ConstraintCount { expected, got });
     }
     let candidates = population.len();
-    let decisions = population.decision_matrix().len();
-    let objective_values = population.objective_matrix().len();
-    if candidates.checked_mul(population.dimension()) != Some(decisions)
-        || candidates.checked_mul(population.objective_count()) != Some(objective_values)
-    {
-        return Err(OutcomeDefect::Inconsistent {
-            candidates,
-            decisions,
-            dimension: population.dimension(),
-            objective_values,
-            objectives: population.objective_count(),
-        });
+    for (part, len, width) in [
+        ("decisions", population.decision_matrix().len(), population.dimension()),
+        (
+            "objective values",
+            population.objective_matrix().len(),
+            population.objective_count(),
+        ),
+        (
+            "constraint values",
+            population.constraint_matrix().len(),
+            population.constraint_count(),
+        ),
+    ] {
+        if candidates.checked_mul(width) != Some(len) {
+            return Err(OutcomeDefect::Inconsistent {
+                part,
+                len,
+                candidates,
+                width,
+            });
+        }
     }
     Ok(())
 }

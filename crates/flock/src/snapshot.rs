@@ -83,3 +83,14 @@ impl SwarmSnapshot {
             .collect()
     }
 }
+
+impl Flight {
+    /// The swarm frozen at sample `step` (`0..=steps`), for the decision-snapshot
+    /// experiment.
+    ///
+    /// # Errors
+    /// [`FlockError::StepOutOfRange`].
+    pub fn snapshot(&self, step: usize) -> Result<SwarmSnapshot, FlockError> {
+        SwarmSnapshot::from_flight(self, step)
+    }
+}
