@@ -178,8 +178,12 @@ impl RandomSearch {
         ctx.problem()
             .bounds()
             .sample_into(&mut ctx.rng, &mut state.x);
-        let violation = ctx.evaluator.evaluate(&state.x, &mut state.f, &mut state.g)?;
-        state.population.push(&state.x, &state.f, &state.g, violation);
+        let violation = ctx
+            .evaluator
+            .evaluate(&state.x, &mut state.f, &mut state.g)?;
+        state
+            .population
+            .push(&state.x, &state.f, &state.g, violation);
         Ok(())
     }
 
@@ -354,10 +358,15 @@ mod tests {
         let b = rs
             .run(&p, Budget::evaluations(30), 11, &mut NoopObserver)
             .unwrap();
-        let c = rs.run(&p, Budget::unlimited(), 11, &mut NoopObserver).unwrap();
+        let c = rs
+            .run(&p, Budget::unlimited(), 11, &mut NoopObserver)
+            .unwrap();
         assert_eq!(a, b);
         assert_eq!((a.evaluations.base, a.population.len()), (30, 30));
-        assert_eq!((a.iterations, a.termination), (29, Termination::EvaluationBudget));
+        assert_eq!(
+            (a.iterations, a.termination),
+            (29, Termination::EvaluationBudget)
+        );
         assert_eq!((c.evaluations.base, c.iterations), (50, 49));
         assert_eq!(c.termination, Termination::ScheduleComplete);
         // A smaller budget draws a prefix of the same samples.

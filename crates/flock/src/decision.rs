@@ -431,7 +431,10 @@ impl Problem for DecisionProblem {
         let (f, g) = out.split_mut();
         // A buffer not sized for this problem is a caller's shape error, reported
         // as the evaluator reports rows of the wrong shape.
-        for (what, expected, got) in [("objective count", 2, f.len()), ("constraint count", 1, g.len())] {
+        for (what, expected, got) in [
+            ("objective count", 2, f.len()),
+            ("constraint count", 1, g.len()),
+        ] {
             if got != expected {
                 return Err(ProblemError::ShapeChanged {
                     problem: self.name.clone(),

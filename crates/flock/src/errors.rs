@@ -338,7 +338,9 @@ pub enum OutcomeDefect {
     /// A row-major part of the population does not make one row per candidate
     /// (e.g. a population deserialized from ragged vectors, which
     /// `Population::from_parts` would refuse).
-    #[error("inconsistent population: {part}: {len} values do not make {candidates} rows of {width}")]
+    #[error(
+        "inconsistent population: {part}: {len} values do not make {candidates} rows of {width}"
+    )]
     Inconsistent {
         /// Which part (`decisions`, `objective values` or `constraint values`).
         part: &'static str,

@@ -21,8 +21,8 @@ use crate::limits::MAX_STORED_LOG_BYTES;
 use crate::metrics::{FlightMetrics, MetricsAccumulator, UavMetrics};
 use crate::model::UavState;
 use crate::scenario::Scenario;
-use crate::settings::{UpdateOrder, WeightLayout};
 use crate::selection::{try_select, SelectionProblem};
+use crate::settings::{UpdateOrder, WeightLayout};
 
 /// Where a flight is, reported after every control step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -434,7 +434,11 @@ fn check_population(
     }
     let candidates = population.len();
     for (part, len, width) in [
-        ("decisions", population.decision_matrix().len(), population.dimension()),
+        (
+            "decisions",
+            population.decision_matrix().len(),
+            population.dimension(),
+        ),
         (
             "objective values",
             population.objective_matrix().len(),

@@ -1,7 +1,9 @@
 //! The decision problem (§4.4–4.5) against a slow reference built from the public
 //! model, flocking, perception and control functions, and its defining properties.
 
-use loft_core::{Budget, Evaluation, Evaluator, NoopObserver, Optimizer, Problem};
+use loft_core::{
+    Budget, Evaluation, EvaluationError, Evaluator, NoopObserver, Optimizer, Problem, ProblemError,
+};
 use loft_flock::*;
 use rand::Rng;
 
@@ -404,8 +406,25 @@ fn bad_inputs_are_typed_errors() {
         })
     ));
     let mut ev = Evaluator::new(&problem).unwrap();
-    let mut f = [0.0; 2];
-    assert!(ev.evaluate_to(&[1.0; 4], &mut f).is_err());
+    let (mut f, mut g) = ([0.0; 2], [0.0; 1]);
+    assert_eq!(
+        ev.evaluate(&[1.0; 4], &mut f, &mut g),
+        Err(EvaluationError::Problem(ProblemError::DimensionMismatch {
+            expected: 5,
+            got: 4
+        }))
+    );
+    // A buffer not sized for the problem is a shape error, as the evaluator's.
+    let mut wrong = Evaluation::new(2, 0);
+    assert_eq!(
+        problem.evaluate(&[1.0; 5], &mut wrong),
+        Err(EvaluationError::Problem(ProblemError::ShapeChanged {
+            problem: "uav0-decision".into(),
+            what: "constraint count",
+            expected: 1,
+            got: 0
+        }))
+    );
     let mut states = scenario.uavs.clone();
     states[2].x = f64::NAN;
     assert!(matches!(

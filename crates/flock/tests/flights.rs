@@ -343,6 +343,17 @@ impl Optimizer for Failing {
     }
 }
 
+/// The messages of an error and of its sources, outermost first.
+fn chain(e: &dyn std::error::Error) -> Vec<String> {
+    let mut messages = vec![e.to_string()];
+    let mut source = e.source();
+    while let Some(inner) = source {
+        messages.push(inner.to_string());
+        source = inner.source();
+    }
+    messages
+}
+
 /// Returns an empty outcome.
 struct Empty;
 impl Optimizer for Empty {
@@ -357,7 +368,7 @@ impl Optimizer for Empty {
         _: &mut dyn Observer,
     ) -> Result<Outcome, OptimizeError> {
         Ok(Outcome {
-            population: loft_core::Population::new(problem.dimension(), 2),
+            population: loft_core::Population::new(problem.dimension(), 2, 1),
             ..Outcome::default()
         })
     }
@@ -367,12 +378,25 @@ impl Optimizer for Empty {
 fn optimizer_failures_are_typed_errors_naming_step_and_uav() {
     let scenario = Scenario::paper();
     match fly(&scenario, &Failing, Budget::unlimited(), 0) {
-        Err(FlockError::Optimizer {
-            optimizer,
-            step: 0,
-            uav: 2,
-            source,
-        }) => {
+        Err(
+            e @ FlockError::Optimizer {
+                step: 0, uav: 2, ..
+            },
+        ) => {
+            // The cause is the error's source, printed once in the chain.
+            assert_eq!(
+                chain(&e),
+                [
+                    "optimizer `failing` failed at step 0 for UAV 2",
+                    "optimizer `failing` needs a budget with an evaluation or iteration limit",
+                ]
+            );
+            let FlockError::Optimizer {
+                optimizer, source, ..
+            } = e
+            else {
+                unreachable!()
+            };
             assert_eq!(optimizer, "failing");
             assert!(matches!(source, OptimizeError::UnboundedBudget { .. }));
         }

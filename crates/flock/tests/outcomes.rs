@@ -1,10 +1,16 @@
 //! What an optimizer returns is checked before it is flown (issue 18, item 13): the
-//! population's shape and consistency, and the chosen weights (finite, within the
-//! decision bounds), with errors naming the optimizer, the step and the UAV.
+//! population's shape and consistency, the first-front indices, and the chosen
+//! weights (finite, within the decision bounds), with errors naming the optimizer,
+//! the step and the UAV. An outcome built by the executor has a valid shape and
+//! front by construction; a custom `Optimizer` can return anything, and a custom
+//! `Solver` can still hold weights that cannot be flown.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use loft_core::{Budget, Observer, OptimizeError, Optimizer, Outcome, Population, Problem};
+use loft_core::{
+    Budget, Context, Observer, OptimizeError, Optimizer, Outcome, Population, PopulationRef,
+    Problem, Solver, Step,
+};
 use loft_flock::*;
 
 /// Flies like [`ConstantWeights`] but tampers with UAV 3's outcome at step 2 (UAV 3's
@@ -47,21 +53,33 @@ impl Optimizer for Tampered {
 fn with_weights(outcome: Outcome, w: impl Fn(usize) -> f64) -> Outcome {
     let p = &outcome.population;
     let x: Vec<f64> = (0..p.dimension()).map(w).collect();
-    let mut population = Population::new(p.dimension(), p.objective_count());
-    population.push(&x, p.objectives(0), p.violation(0));
+    let mut population = Population::new(p.dimension(), p.objective_count(), p.constraint_count());
+    population.push(&x, p.objectives(0), p.constraints(0), p.violation(0));
     Outcome {
         population,
         ..outcome
     }
 }
 
+/// The messages of an error and of its sources, outermost first, joined by `: `.
+fn chain(e: &dyn std::error::Error) -> String {
+    let mut shown = e.to_string();
+    let mut source = e.source();
+    while let Some(inner) = source {
+        shown = format!("{shown}: {inner}");
+        source = inner.source();
+    }
+    shown
+}
+
+/// The defect `fly` reports for the tampered outcome, and the error's chain.
 fn defect(tamper: fn(Outcome) -> Outcome) -> (OutcomeDefect, String) {
     let mut scenario = Scenario::paper();
     scenario.simulation.t_max = 3.0;
     let optimizer = Tampered::new(tamper);
     match fly(&scenario, &optimizer, Budget::unlimited(), 0) {
         Err(e @ FlockError::UnusableOutcome { .. }) => {
-            let shown = e.to_string();
+            let shown = chain(&e);
             let FlockError::UnusableOutcome {
                 optimizer,
                 step,
@@ -133,38 +151,57 @@ fn weights_outside_the_decision_bounds_are_refused() {
     }
 }
 
-/// A population whose row-major parts disagree (as `Population::from_parts` builds
-/// from ragged vectors in a release build; here through its serde form, which is
-/// not checked either): refused before a row is read.
+/// A population whose row-major parts disagree (`Population::from_parts` refuses
+/// them, but its serde form is not checked): refused before a row is read.
 #[test]
 fn inconsistent_populations_are_refused() {
     let (reason, shown) = defect(|o| {
-        let json = r#"{"dimension":5,"objectives":2,"decisions":[1.0,1.0],
-                       "objective_values":[0.0,0.0],"violations":[0.0]}"#;
+        let json = r#"{"dimension":5,"objective_count":2,"constraint_count":1,
+                       "decisions":[1.0,1.0],"objective_values":[0.0,0.0],
+                       "constraint_values":[0.0],"violations":[0.0]}"#;
         let population: Population = serde_json::from_str(json).unwrap();
         Outcome { population, ..o }
     });
     assert_eq!(
         reason,
         OutcomeDefect::Inconsistent {
+            part: "decisions",
+            len: 2,
             candidates: 1,
-            decisions: 2,
-            dimension: 5,
-            objective_values: 2,
-            objectives: 2
+            width: 5
         }
     );
-    assert!(shown.contains("inconsistent population"), "{shown}");
+    assert!(
+        shown.ends_with("inconsistent population: decisions: 2 values do not make 1 rows of 5"),
+        "{shown}"
+    );
     let (reason, _) = defect(|o| {
-        let json = r#"{"dimension":5,"objectives":2,"decisions":[1,1,1,1,1,1,1,1,1,1],
-                       "objective_values":[0.0,0.0,0.0],"violations":[0.0,0.0]}"#;
+        let json = r#"{"dimension":5,"objective_count":2,"constraint_count":1,
+                       "decisions":[1,1,1,1,1,1,1,1,1,1],"objective_values":[0.0,0.0,0.0],
+                       "constraint_values":[0.0,0.0],"violations":[0.0,0.0]}"#;
         let population: Population = serde_json::from_str(json).unwrap();
         Outcome { population, ..o }
     });
     assert!(matches!(
         reason,
         OutcomeDefect::Inconsistent {
-            objective_values: 3,
+            part: "objective values",
+            len: 3,
+            ..
+        }
+    ));
+    let (reason, _) = defect(|o| {
+        let json = r#"{"dimension":5,"objective_count":2,"constraint_count":1,
+                       "decisions":[1,1,1,1,1],"objective_values":[0.0,0.0],
+                       "constraint_values":[],"violations":[0.0]}"#;
+        let population: Population = serde_json::from_str(json).unwrap();
+        Outcome { population, ..o }
+    });
+    assert!(matches!(
+        reason,
+        OutcomeDefect::Inconsistent {
+            part: "constraint values",
+            len: 0,
             ..
         }
     ));
@@ -173,8 +210,8 @@ fn inconsistent_populations_are_refused() {
 #[test]
 fn wrong_shapes_and_front_indices_are_refused() {
     let (reason, _) = defect(|o| {
-        let mut population = Population::new(4, 2);
-        population.push(&[1.0; 4], &[0.0, 0.0], 0.0);
+        let mut population = Population::new(4, 2, 1);
+        population.push(&[1.0; 4], &[0.0, 0.0], &[0.0], 0.0);
         Outcome { population, ..o }
     });
     assert_eq!(
@@ -185,29 +222,118 @@ fn wrong_shapes_and_front_indices_are_refused() {
         }
     );
     let (reason, shown) = defect(|o| {
-        let mut population = Population::new(5, 3);
-        population.push(&[1.0; 5], &[0.0, 0.0, 0.0], 0.0);
+        let mut population = Population::new(5, 3, 1);
+        population.push(&[1.0; 5], &[0.0, 0.0, 0.0], &[0.0], 0.0);
         Outcome { population, ..o }
     });
     assert_eq!(
         reason,
-        OutcomeDefect::Objectives {
+        OutcomeDefect::ObjectiveCount {
             expected: 2,
             got: 3
         }
     );
     assert!(shown.contains("3 objectives"), "{shown}");
-    let (reason, _) = defect(|o| Outcome {
-        first_front: vec![0, 7],
-        ..o
+    // A population without the constraint values (only its violations).
+    let (reason, _) = defect(|o| {
+        let mut population = Population::new(5, 2, 0);
+        population.push(&[1.0; 5], &[0.0, 0.0], &[], 0.0);
+        Outcome { population, ..o }
     });
-    assert_eq!(reason, OutcomeDefect::FrontIndex { index: 7, len: 1 });
+    assert_eq!(
+        reason,
+        OutcomeDefect::ConstraintCount {
+            expected: 1,
+            got: 0
+        }
+    );
     let (reason, _) = defect(|o| Outcome {
-        population: Population::new(5, 2),
+        population: Population::new(5, 2, 1),
         first_front: vec![],
         ..o
     });
     assert_eq!(reason, OutcomeDefect::EmptyPopulation);
+}
+
+/// A first-front index beyond the population (which an outcome from the executor
+/// never has, as it computes the front) is refused, not read out of bounds.
+#[test]
+fn front_indices_outside_the_population_are_refused() {
+    let (reason, shown) = defect(|o| Outcome {
+        first_front: vec![0, 7],
+        ..o
+    });
+    assert_eq!(reason, OutcomeDefect::FrontIndex { index: 7, len: 1 });
+    assert_eq!(
+        shown,
+        "optimizer `tampered` returned an unusable outcome at step 2 for UAV 3: \
+         first-front index 7 is outside the population of 1"
+    );
+    let (reason, _) = defect(|o| Outcome {
+        first_front: vec![usize::MAX],
+        ..o
+    });
+    assert!(matches!(
+        reason,
+        OutcomeDefect::FrontIndex {
+            index: usize::MAX,
+            ..
+        }
+    ));
+}
+
+/// A solver run by the executor: its outcome's shape and front are valid by
+/// construction, but nothing checks its decision vectors (an evaluator accepts
+/// a NaN decision whose objective values are finite), so the weights are still
+/// checked before they are flown.
+struct NanWeights;
+
+impl Solver for NanWeights {
+    type State = Population;
+    fn name(&self) -> &str {
+        "nan-weights"
+    }
+    fn init(&self, ctx: &mut Context<'_>) -> Result<Population, OptimizeError> {
+        let p = ctx.problem();
+        let w = vec![0.5; p.dimension()];
+        let (mut f, mut g) = ([0.0; 2], [0.0; 1]);
+        let violation = ctx.evaluator.evaluate(&w, &mut f, &mut g)?;
+        // The values of `w`, finite, stored with a NaN in place of its first weight.
+        let mut x = w;
+        x[0] = f64::NAN;
+        let mut population = Population::new(p.dimension(), 2, 1);
+        population.push(&x, &f, &g, violation);
+        Ok(population)
+    }
+    fn step(&self, _: &mut Population, _: &mut Context<'_>) -> Result<Step, OptimizeError> {
+        Ok(Step::Finished)
+    }
+    fn population<'s>(&self, population: &'s Population) -> PopulationRef<'s> {
+        PopulationRef::of(population)
+    }
+}
+
+#[test]
+fn a_solver_holding_a_nan_weight_is_refused() {
+    let mut scenario = Scenario::paper();
+    scenario.simulation.t_max = 0.0;
+    match fly(&scenario, &NanWeights, Budget::evaluations(1), 0) {
+        Err(FlockError::UnusableOutcome {
+            optimizer,
+            step: 0,
+            uav: 0,
+            reason:
+                OutcomeDefect::NonFiniteWeight {
+                    candidate: 0,
+                    component: 0,
+                    value,
+                },
+        }) => {
+            assert_eq!(optimizer, "nan-weights");
+            assert!(value.is_nan());
+        }
+        other => panic!("unexpected {other:?}"),
+    }
 }
 
 /// The checks see only what the optimizer returned; an unmodified outcome flies as

@@ -207,10 +207,10 @@ fn a_failing_sink_stops_the_flight_with_its_error() {
         matches!(e, StreamError::Sink { step: 2, steps: 10, ref source } if source.kind() == io::ErrorKind::StorageFull),
         "{e:?}"
     );
-    assert_eq!(
-        e.to_string(),
-        "the step sink failed at step 2 of 10: disk full"
-    );
+    // The sink's error is the source, not repeated in the message.
+    assert_eq!(e.to_string(), "the step sink failed at step 2 of 10");
+    let source = std::error::Error::source(&e).map(ToString::to_string);
+    assert_eq!(source.as_deref(), Some("disk full"));
     assert_eq!(calls, 3, "nothing is flown after the failure");
 
     /// Accepts the steps, refuses the final states.

@@ -51,7 +51,11 @@ fn flight_checksum(flight: &Flight) -> u64 {
     hash
 }
 
-fn checksums(optimizer: &dyn Optimizer, budget: Budget, seeds: std::ops::Range<u64>) -> Vec<String> {
+fn checksums(
+    optimizer: &dyn Optimizer,
+    budget: Budget,
+    seeds: std::ops::Range<u64>,
+) -> Vec<String> {
     let scenario = Scenario::paper();
     seeds
         .map(|seed| {
