@@ -113,7 +113,8 @@ impl DecisionProblem {
     /// # Errors
     /// [`FlockError::Scenario`] for invalid parameters, [`FlockError::UavOutOfRange`],
     /// [`FlockError::NonFiniteState`] or [`FlockError::StateOutOfRange`] (a state
-    /// beyond [`crate::limits`]).
+    /// beyond [`crate::limits`]); [`FlockError::Problem`] if the decision bounds
+    /// cannot be built (never for a swarm of at least one UAV).
     pub fn new(
         scenario: &Scenario,
         states: &[UavState],

@@ -214,9 +214,9 @@ pub enum FlockError {
         step: usize,
         /// UAV (0-based).
         uav: usize,
-        /// The optimizer's error.
+        /// The optimizer's error (boxed: it is larger than every other variant).
         #[source]
-        source: OptimizeError,
+        source: Box<OptimizeError>,
     },
     /// The optimizer returned an outcome that cannot be flown: one Eq. 24 cannot
     /// choose from, or whose chosen weights are not a point of the decision space.

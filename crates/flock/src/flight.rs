@@ -1,4 +1,8 @@
-//! The flight log: every control step and UAV, and the final states.
+//! The flight log: every control step and UAV, and the final states. A
+//! [`Flight`]'s metrics are computed in `metrics.rs` ([`Flight::metrics`]) and
+//! its snapshots taken in `snapshot.rs` ([`Flight::snapshot`]), which read the
+//! log; what [`fly_with_sink`](crate::fly_with_sink) returns instead of a log,
+//! a [`FlightSummary`](crate::FlightSummary), is the simulator's.
 
 use std::io::{self, Write};
 

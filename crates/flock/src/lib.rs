@@ -15,15 +15,19 @@
 //! * the per-UAV decision problem (Eqs. 12–17), a [`loft_core::Problem`]:
 //!   [`DecisionProblem`], and the decision rule of Eq. 24: [`select_decision`];
 //! * the distributed simulator (§4.6): [`fly`], which flies with **any**
-//!   [`loft_core::Optimizer`] (this crate depends on no optimizer crate), the
-//!   [`Flight`] log and its [`FlightMetrics`]; [`fly_with_sink`] streams the log to a
-//!   [`StepSink`] (e.g. the CSV [`CsvStepLog`]) with the metrics accumulated as it
-//!   flies ([`MetricsAccumulator`]), for flights too large to keep;
+//!   [`loft_core::Optimizer`] (every [`loft_core::Solver`] is one; this crate
+//!   depends on no optimizer crate) and checks what it returns before flying it
+//!   ([`OutcomeDefect`]); the [`Flight`] log and its [`FlightMetrics`];
+//!   [`fly_with_sink`] streams the log to a [`StepSink`] (e.g. the CSV
+//!   [`CsvStepLog`]) with the metrics accumulated as it flies
+//!   ([`MetricsAccumulator`]) into a [`FlightSummary`], for flights too large to keep;
 //! * [`Scenario`]s: the paper's embedded as the default, TOML files otherwise, every
 //!   value checked against its physical range ([`limits`]);
-//! * two optimizers for baselines and tests: [`ConstantWeights`] (the paper's initial
-//!   weights `w = 1`, no optimization) and [`RandomSearch`];
-//! * [`SwarmSnapshot`]s for the decision-snapshot experiment.
+//! * two solvers for baselines and tests: [`ConstantWeights`] (the paper's initial
+//!   weights `w = 1`, no optimization) and [`RandomSearch`], each with a fixed
+//!   schedule that a budget must fit;
+//! * [`SwarmSnapshot`]s (the swarm frozen at one time) for the decision-snapshot
+//!   experiment.
 //!
 //! ## A flight
 //!
@@ -50,26 +54,55 @@
 //! Every flight is a pure function of `(scenario, optimizer, budget, seed)`: each
 //! decision draws from its own stream `derive_seed(seed, &[step, uav])`, so the
 //! result is identical for any number of rayon threads.
+//!
+//! ## Reading the source
+//!
+//! The modules are declared below in reading order: each uses only modules
+//! declared before it (a test, `tests/module_order.rs`, keeps it so). The
+//! parameter structs come first (`settings` holds those that belong to no physics
+//! module), then the scenario that gathers and checks them, then what uses them:
+//! the prediction and the decision problem, the flight log, its metrics and
+//! snapshots, and the simulator on top.
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+// In reading order (see "Reading the source" above); the blank lines keep
+// rustfmt from sorting the declarations alphabetically.
+
+// Foundations.
 mod angles;
-mod baselines;
-mod control;
-mod decision;
 mod errors;
-mod flight;
-mod flocking;
 pub mod limits;
-mod metrics;
+
+// The UAV and its flock (Eqs. 3–11, 25–26): the model, then what steers it.
 mod model;
+
+mod control;
+mod flocking;
+
 mod perception;
-mod prediction;
-mod scenario;
-mod selection;
+
+// Scenarios: the parameter structs of no physics module, then the whole scenario.
 mod settings;
-mod simulator;
+
+mod scenario;
+
+// One decision (Eqs. 12–17 and 24): the prediction, the problem, the choice.
+mod prediction;
+
+mod decision;
+mod selection;
+
+// Flights: the log, its metrics and snapshots, the simulator.
+mod flight;
+
+mod metrics;
 mod snapshot;
+
+mod simulator;
+
+// The two optimizers of this crate.
+mod baselines;
 
 pub use angles::wrap_angle;
 pub use baselines::{ConstantWeights, RandomSearch, RandomSearchState};

@@ -105,11 +105,14 @@ impl FlightSummary {
 /// # Errors
 /// [`FlockError::Scenario`] for an invalid scenario, [`FlockError::LogTooLarge`] if
 /// the log would exceed [`MAX_STORED_LOG_BYTES`](crate::limits::MAX_STORED_LOG_BYTES),
-/// [`FlockError::Optimizer`] when the optimizer fails (naming step and UAV),
-/// [`FlockError::UnusableOutcome`] for an outcome that cannot be flown (an
-/// inconsistent population, one Eq. 24 cannot choose from, chosen weights that are
-/// not finite or outside the decision bounds), [`FlockError::NonFiniteState`] if a
-/// state becomes NaN.
+/// [`FlockError::Optimizer`] when the optimizer fails (naming step and UAV, with the
+/// optimizer's error as its source: e.g. a budget its schedule cannot honour),
+/// [`FlockError::UnusableOutcome`] for an outcome that cannot be flown (a population
+/// not of the decision problem's shape or inconsistent, a first-front index outside
+/// it, chosen weights that are not finite or outside the decision bounds: an
+/// outcome built by the executor has a valid shape and front, but a custom
+/// [`Optimizer`] may return anything), [`FlockError::NonFiniteState`] if a state
+/// becomes NaN.
 pub fn fly(
     scenario: &Scenario,
     optimizer: &dyn Optimizer,
@@ -348,7 +351,7 @@ fn decide(
             optimizer: optimizer.name().to_string(),
             step,
             uav,
-            source,
+            source: Box::new(source),
         })?;
     let unusable = |reason: OutcomeDefect| FlockError::UnusableOutcome {
         optimizer: optimizer.name().to_string(),

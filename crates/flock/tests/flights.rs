@@ -398,7 +398,7 @@ fn optimizer_failures_are_typed_errors_naming_step_and_uav() {
                 unreachable!()
             };
             assert_eq!(optimizer, "failing");
-            assert!(matches!(source, OptimizeError::UnboundedBudget { .. }));
+            assert!(matches!(*source, OptimizeError::UnboundedBudget { .. }));
         }
         other => panic!("unexpected {other:?}"),
     }
