@@ -149,8 +149,7 @@ impl<'p> Evaluator<'p> {
 
     /// Base evaluations the budget still allows (`None` = unlimited).
     pub fn remaining(&self) -> Option<u64> {
-        self.budget
-            .map(|limit| limit.saturating_sub(self.counts.base))
+        self.budget.map(|limit| limit.saturating_sub(self.counts.base))
     }
 
     /// Whether the budget's base evaluations are used up.
@@ -231,13 +230,12 @@ impl<'p> Evaluator<'p> {
         let (problem, scratch) = (self.problem, &mut self.scratch);
         // Catching costs nothing on the path that does not panic; after a
         // panic the scratch may be half written, and the run ends with the error.
-        catch_unwind(AssertUnwindSafe(|| problem.evaluate(x, scratch))).map_err(|payload| {
-            EvaluationError::Panicked {
+        catch_unwind(AssertUnwindSafe(|| problem.evaluate(x, scratch)))
+            .map_err(|payload| EvaluationError::Panicked {
                 problem: problem.name().to_string(),
                 evaluation: self.counts.total(),
                 message: panic_message(payload.as_ref()),
-            }
-        })??;
+            })??;
         let finite = |v: &[f64]| v.iter().all(|v| v.is_finite());
         let marked = if finite(self.scratch.objectives()) && finite(self.scratch.constraints()) {
             false
@@ -247,7 +245,11 @@ impl<'p> Evaluator<'p> {
         };
         f.copy_from_slice(self.scratch.objectives());
         g.copy_from_slice(self.scratch.constraints());
-        Ok(if marked { f64::MAX } else { total_violation(g) })
+        Ok(if marked {
+            f64::MAX
+        } else {
+            total_violation(g)
+        })
     }
 
     /// The [`NonFinitePolicy`] for a scratch holding a non-finite value.

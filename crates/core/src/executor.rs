@@ -108,10 +108,7 @@ impl<'a, S: Solver + ?Sized> Executor<'a, S> {
             if budget.iterations_reached(iteration) {
                 break Termination::IterationBudget;
             }
-            if budget
-                .max_time
-                .is_some_and(|limit| started.elapsed() >= limit)
-            {
+            if budget.max_time.is_some_and(|limit| started.elapsed() >= limit) {
                 break Termination::TimeLimit;
             }
             let step = match solver.step(&mut state, &mut ctx) {

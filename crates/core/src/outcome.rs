@@ -105,11 +105,7 @@ impl Population {
         for (part, len, width) in [
             ("decisions", decisions.len(), dimension),
             ("objective values", objective_values.len(), objective_count),
-            (
-                "constraint values",
-                constraint_values.len(),
-                constraint_count,
-            ),
+            ("constraint values", constraint_values.len(), constraint_count),
         ] {
             if Some(len) != candidates.checked_mul(width) {
                 return Err(PopulationError::RaggedParts {

@@ -40,10 +40,7 @@ pub fn delete_rows<T: Copy>(matrix: &mut Vec<T>, width: usize, doomed: &[usize])
     for (k, &doomed_row) in doomed.iter().enumerate() {
         let end = doomed.get(k + 1).map_or(rows, |&next| next);
         // The rows between the k-th and the next doomed row move up by k + 1.
-        matrix.copy_within(
-            (doomed_row + 1) * width..end * width,
-            (doomed_row - k) * width,
-        );
+        matrix.copy_within((doomed_row + 1) * width..end * width, (doomed_row - k) * width);
     }
     matrix.truncate((rows - doomed.len()) * width);
 }

@@ -377,10 +377,7 @@ fn wrong_decision_length_is_an_error_not_a_panic() {
 #[test]
 fn the_true_front_dominates_every_feasible_random_point() {
     let mut rng = rng_from_seed(21);
-    for p in all_problems()
-        .into_iter()
-        .filter(|p| p.objective_count() == 2)
-    {
+    for p in all_problems().into_iter().filter(|p| p.objective_count() == 2) {
         let front = p.true_front(20_000);
         let pts: Vec<[f64; 2]> = front.chunks_exact(2).map(|r| [r[0], r[1]]).collect();
         // pts is sorted by f1 ascending (f2 descending) for every 2-D sampler.
