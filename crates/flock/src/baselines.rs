@@ -265,6 +265,8 @@ impl Solver for RandomSearch {
         state: &mut RandomSearchState,
         ctx: &mut Context<'_>,
     ) -> Result<Step, OptimizeError> {
+        // Complete before a step only for a single sample without a budget
+        // limit: the executor takes one step after the initial population.
         if !self.complete(state) {
             // A refusal by the budget ends the run with the samples so far.
             self.sample(state, ctx)?;
@@ -414,23 +416,37 @@ mod tests {
     }
 
     proptest::proptest! {
-        /// `Budget::evaluations(n)` is exact for every `n` the schedule covers,
-        /// with or without an iteration cap it does not reach, and the observers
-        /// see one sample more per iteration.
+        /// `Budget::evaluations(n)` is exact for every `n`: `n` samples when the
+        /// schedule covers them (with or without an iteration cap it does not
+        /// reach), a typed refusal before anything is evaluated otherwise; the
+        /// observers see one sample more per iteration.
         #[test]
         fn random_search_evaluations_are_exact_for_every_budget(
-            samples in 1u64..120,
-            fraction in 0.0f64..=1.0,
+            samples in 0u64..120,
+            n in 0u64..130,
             seed in proptest::prelude::any::<u64>(),
             with_iterations in proptest::prelude::any::<bool>(),
         ) {
-            let n = 1 + ((samples - 1) as f64 * fraction).round() as u64;
             let mut budget = Budget::evaluations(n);
             if with_iterations {
                 budget = budget.and_iterations(samples);
             }
             let mut rec = RecordingObserver::default();
-            let out = RandomSearch::new(samples).run(&problem(), budget, seed, &mut rec).unwrap();
+            let result = RandomSearch::new(samples).run(&problem(), budget, seed, &mut rec);
+            // Refused before anything is evaluated: no sample drawn, nothing observed.
+            let expected_refusal = if n == 0 {
+                Some(matches!(result, Err(OptimizeError::BudgetTooSmall { .. })))
+            } else if n > samples {
+                Some(matches!(result, Err(OptimizeError::ScheduleTooShort { .. })))
+            } else {
+                None
+            };
+            if let Some(refused) = expected_refusal {
+                proptest::prop_assert!(refused, "n = {}, samples = {}: {:?}", n, samples, result);
+                proptest::prop_assert!(rec.records.is_empty());
+                return Ok(());
+            }
+            let out = result.unwrap();
             proptest::prop_assert_eq!(out.evaluations.base, n);
             proptest::prop_assert_eq!(out.evaluations.recreations, 0);
             proptest::prop_assert_eq!(out.population.len() as u64, n);
