@@ -41,7 +41,7 @@ fn paper_size_variants() -> Vec<(&'static str, Nsga2, Budget)> {
             nsga2(
                 Nsga2Params::paper_table()
                     .max_generations(None)
-                    .flavor(Nsga2Flavor::Seshadri),
+                    .flavor(Nsga2Flavor::seshadri()),
             ),
             budget,
         ),
@@ -92,7 +92,9 @@ fn variation_and_evaluation_only(problem: &dyn Problem, seed: u64) -> f64 {
     let mut checksum = 0.0;
     for x in parents.chunks_exact_mut(d) {
         bounds.sample_into(&mut rng, x);
-        checksum += evaluator.evaluate_to(x, &mut objectives).expect("finite");
+        checksum += evaluator
+            .evaluate(x, &mut objectives, &mut [])
+            .expect("finite");
     }
     let mut permutation: Vec<usize> = (0..n).collect();
     for _ in 0..38 {
@@ -118,7 +120,9 @@ fn variation_and_evaluation_only(problem: &dyn Problem, seed: u64) -> f64 {
         }
         for x in children.chunks_exact_mut(d) {
             polynomial_mutation_bounded(x, bounds, 20.0, 1.0 / d as f64, &mut rng);
-            checksum += evaluator.evaluate_to(x, &mut objectives).expect("finite");
+            checksum += evaluator
+                .evaluate(x, &mut objectives, &mut [])
+                .expect("finite");
             checksum += objectives[1];
         }
         std::mem::swap(&mut parents, &mut children);

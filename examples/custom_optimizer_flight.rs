@@ -1,90 +1,103 @@
 //! A user's own optimizer flying the paper's swarm.
 //!
-//! `loft_flock::fly` accepts any `loft_core::Optimizer`. This example writes a
-//! small one, a Gaussian local search around the paper's initial weights
-//! `w = 1` that keeps a non-dominated archive (`loft_pareto::Archive`), and
+//! `loft::flock::fly` accepts any `loft::core::Optimizer`, and every
+//! `loft::core::Solver` is one. This example writes a small solver, a
+//! Gaussian local search around the paper's initial weights `w = 1` that
+//! mutates members of a non-dominated archive (`loft::pareto::Archive`), and
 //! flies the embedded paper scenario with it beside the constant-weights
 //! baseline, under the paper's budget of 780 evaluations per decision.
 //!
 //! `cargo run --release --example custom_optimizer_flight`
 
-use loft_core::{
-    rng_from_seed, Budget, Evaluator, IterationView, Observer, OptimizeError, Optimizer, Outcome,
-    Population, Problem,
+use loft::core::{
+    Budget, Context, OptimizeError, Optimizer, Population, PopulationRef, Solver, Step,
 };
-use loft_flock::{fly, ConstantWeights, Scenario};
-use loft_pareto::Archive;
-use rand_distr::{Distribution, Normal};
+use loft::flock::{fly, ConstantWeights, Scenario};
+use loft::pareto::Archive;
+use loft::rand::Rng;
 
-/// Local search: mutate a random archive member with N(0, sigma²) noise per
-/// component, clamp to the bounds, offer the child to the archive.
+/// Local search: each iteration mutates a random archive member with
+/// N(0, sigma²) noise per component (Box–Muller), clamps it to the bounds and
+/// offers the child to the archive.
 struct GaussianLocalSearch {
     sigma: f64,
 }
 
-impl Optimizer for GaussianLocalSearch {
+/// Everything evaluated (the outcome's first front is computed from it by
+/// the executor) and the archive the parents come from.
+struct SearchState {
+    evaluated: Population,
+    archive: Archive,
+}
+
+impl GaussianLocalSearch {
+    /// Evaluates `x` and records it.
+    fn evaluate(
+        &self,
+        x: &[f64],
+        state: &mut SearchState,
+        ctx: &mut Context<'_>,
+    ) -> Result<(), OptimizeError> {
+        let p = ctx.problem();
+        let (mut f, mut g) = (
+            vec![0.0; p.objective_count()],
+            vec![0.0; p.constraint_count()],
+        );
+        let cv = ctx.evaluator.evaluate(x, &mut f, &mut g)?;
+        state.evaluated.push(x, &f, &g, cv);
+        state.archive.insert(x, &f, cv);
+        Ok(())
+    }
+}
+
+impl Solver for GaussianLocalSearch {
+    type State = SearchState;
+
     fn name(&self) -> &str {
         "gaussian-local-search"
     }
 
-    fn run(
-        &self,
-        problem: &dyn Problem,
-        budget: Budget,
-        seed: u64,
-        observer: &mut dyn Observer,
-    ) -> Result<Outcome, OptimizeError> {
-        let evaluations = budget
-            .max_evaluations
-            .ok_or(OptimizeError::UnboundedBudget {
-                optimizer: self.name().to_string(),
-            })?;
-        let mut evaluator = Evaluator::new(problem)?;
-        let mut rng = rng_from_seed(seed);
-        let (d, m) = (problem.dimension(), problem.objectives());
-        let noise = Normal::new(0.0, self.sigma).expect("sigma is positive");
-        let mut archive = Archive::new(d, m);
-        let mut x = problem.bounds().upper().to_vec(); // w = 1: the paper's initial weights
-        let mut f = vec![0.0; m];
-        for k in 0..evaluations {
-            if k > 0 {
-                let parent = rand::Rng::random_range(&mut rng, 0..archive.len());
-                x.copy_from_slice(archive.decision(parent));
-                for (j, v) in x.iter_mut().enumerate() {
-                    *v = problem.bounds().clamp(j, *v + noise.sample(&mut rng));
-                }
-            }
-            let cv = evaluator.evaluate_to(&x, &mut f)?;
-            archive.insert(&x, &f, cv);
+    fn init(&self, ctx: &mut Context<'_>) -> Result<SearchState, OptimizeError> {
+        let p = ctx.problem();
+        let (d, m, c) = (p.dimension(), p.objective_count(), p.constraint_count());
+        let mut state = SearchState {
+            evaluated: Population::new(d, m, c),
+            archive: Archive::new(d, m),
+        };
+        let start = p.bounds().upper().to_vec(); // w = 1: the paper's initial weights
+        self.evaluate(&start, &mut state, ctx)?;
+        Ok(state)
+    }
+
+    fn step(&self, state: &mut SearchState, ctx: &mut Context<'_>) -> Result<Step, OptimizeError> {
+        let bounds = ctx.problem().bounds();
+        let parent = ctx.rng.random_range(0..state.archive.len());
+        let mut x = state.archive.decision(parent).to_vec();
+        for (j, v) in x.iter_mut().enumerate() {
+            let (u1, u2): (f64, f64) = (ctx.rng.random(), ctx.rng.random());
+            let normal = (-2.0 * (1.0 - u1).ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
+            *v = bounds.clamp(j, *v + self.sigma * normal);
         }
-        let population = Population::from_parts(
-            d,
-            m,
-            archive.decision_matrix().to_vec(),
-            archive.objective_matrix().to_vec(),
-            archive.violations().to_vec(),
-        )?;
-        observer.observe(&IterationView::of_population(
-            1,
-            evaluator.counts(),
-            &population,
-        ));
-        Ok(Outcome {
-            // The archive is mutually non-dominated: it is its own first front.
-            first_front: (0..population.len()).collect(),
-            population,
-            evaluations: evaluator.counts(),
-            iterations: 1,
-        })
+        self.evaluate(&x, state, ctx)?;
+        Ok(Step::Continue)
+    }
+
+    fn population<'s>(&self, state: &'s SearchState) -> PopulationRef<'s> {
+        PopulationRef::of(&state.evaluated)
     }
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scenario = Scenario::paper();
-    let budget = Budget::evaluations(780);
-    let controllers: [&dyn Optimizer; 2] =
-        [&GaussianLocalSearch { sigma: 0.1 }, &ConstantWeights::new()];
-    for optimizer in controllers {
+    let controllers: [(&dyn Optimizer, Budget); 2] = [
+        (
+            &GaussianLocalSearch { sigma: 0.1 },
+            Budget::evaluations(780),
+        ),
+        // The baseline evaluates its one candidate: its own schedule.
+        (&ConstantWeights::new(), Budget::unlimited()),
+    ];
+    for (optimizer, budget) in controllers {
         let flight = fly(&scenario, optimizer, budget, 2024)?;
         let metrics = flight.metrics(&scenario);
         let time = |t: Option<f64>| t.map_or("never".to_string(), |t| format!("{t:.1} s"));

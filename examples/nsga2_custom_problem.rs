@@ -1,6 +1,6 @@
 //! Optimizing a custom problem with NSGA-II.
 //!
-//! The problem is written as a closure and wrapped in `loft_core::FnProblem`:
+//! The problem is written as a closure and wrapped in `loft::core::FnProblem`:
 //! here Fonseca & Fleming's two-objective problem on `[-4, 4]^3`,
 //!
 //! f1(x) = 1 - exp(-Σ (x_i - 1/√3)²),   f2(x) = 1 - exp(-Σ (x_i + 1/√3)²),
@@ -10,9 +10,7 @@
 //!
 //! `cargo run --release --example nsga2_custom_problem`
 
-use loft_core::{Bounds, Budget, FnProblem, IterationView, Observer, Optimizer};
-use loft_indicators::hypervolume;
-use loft_nsga2::{Nsga2, Nsga2Params};
+use loft::prelude::*;
 
 /// Prints the hypervolume of the population every `every` generations.
 struct Progress {
@@ -20,15 +18,16 @@ struct Progress {
 }
 
 impl Observer for Progress {
-    fn observe(&mut self, view: &IterationView<'_>) {
+    fn observe(&mut self, view: &IterationView<'_>) -> Control {
         if view.iteration.is_multiple_of(self.every) {
-            let hv =
-                hypervolume(view.objective_values, view.objectives, &[1.0, 1.0]).unwrap_or(0.0);
+            let p = &view.population;
+            let hv = hypervolume(p.objective_values, p.objective_count, &[1.0, 1.0]).unwrap_or(0.0);
             println!(
                 "generation {:>3}: {:>6} evaluations, population hypervolume {hv:.4}",
                 view.iteration, view.evaluations.base
             );
         }
+        Control::Continue
     }
 }
 

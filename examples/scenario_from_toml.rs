@@ -7,9 +7,9 @@
 //!
 //! `cargo run --release --example scenario_from_toml`
 
-use loft_core::Budget;
-use loft_flock::{fly, Scenario};
-use loft_hmpio::{ModifiedMpio, ModifiedMpioParams};
+use loft::core::Budget;
+use loft::flock::{fly, Scenario};
+use loft::hmpio::{ModifiedMpio, ModifiedMpioParams};
 
 const CORRIDOR: &str = r#"
 name = "corridor"

@@ -74,9 +74,9 @@ pub mod prelude {
     pub use crate::minimize;
     pub use loft_core::stopping::{Stagnation, Target};
     pub use loft_core::{
-        Bounds, Budget, Control, Evaluation, EvaluationError, FnProblem,
-        FnProblemWithConstraints, IterationView, NoopObserver, Observer, OptimizeError, Optimizer,
-        Outcome, Population, Problem, RecordingObserver, Solver, Termination,
+        Bounds, Budget, Control, Evaluation, EvaluationError, FnProblem, FnProblemWithConstraints,
+        IterationView, NoopObserver, Observer, OptimizeError, Optimizer, Outcome, Population,
+        Problem, RecordingObserver, Solver, Termination,
     };
     pub use loft_hmpio::{ModifiedMpio, ModifiedMpioParams};
     pub use loft_indicators::{hypervolume, igd, igd_plus};

@@ -411,7 +411,7 @@ fn main() -> ExitCode {
     let threads = match RunOptions::from_threads(command.threads()).thread_count() {
         Ok(n) => n,
         Err(e) => {
-            message(&format!("error: {e}"));
+            message(&format!("error: {}", loft::harness::error_chain(&e)));
             return ExitCode::from(2);
         }
     };
@@ -426,7 +426,7 @@ fn main() -> ExitCode {
     match run(command) {
         Ok(text) => print_output(&text),
         Err(e) => {
-            message(&format!("error: {e}"));
+            message(&format!("error: {}", loft::harness::error_chain(&e)));
             ExitCode::from(2)
         }
     }

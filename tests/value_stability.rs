@@ -99,18 +99,22 @@ fn runs_checksum(optimizer: &dyn Optimizer, budget: Budget, seeds: u64) -> Strin
 #[test]
 fn modified_mpio_table_2_on_zdt1_over_3000_seeds() {
     let o = ModifiedMpio::new(ModifiedMpioParams::paper()).unwrap();
+    // Re-pinned when iterations began counting from the initial population
+    // (19 rounds after it, was Nc_max = 20); every population, front and
+    // evaluation count is unchanged, bit for bit (74e35c644af94e79 before).
     assert_eq!(
         runs_checksum(&o, Budget::unlimited(), 3000),
-        "74e35c644af94e79"
+        "1762e804c4e28a47"
     );
 }
 
 #[test]
 fn basic_mpio_table_2_on_zdt1_over_3000_seeds() {
     let o = BasicMpio::new(MpioParams::paper()).unwrap();
+    // Re-pinned for the iteration count as above (e2518078b01dd567 before).
     assert_eq!(
         runs_checksum(&o, Budget::unlimited(), 3000),
-        "e2518078b01dd567"
+        "8dbcc438fbfb4ed3"
     );
 }
 

@@ -37,7 +37,7 @@ pub struct EvaluationCounts {
     /// Evaluations of the algorithm's schedule (the budget of Eq. 27).
     pub base: u64,
     /// Extra evaluations spent re-creating infeasible candidates (modified
-    /// MPIO, [A13] in `docs/paper-map.md`); never charged to the budget.
+    /// MPIO, \[A13\] in `docs/paper-reading.md`); never charged to the budget.
     pub recreations: u64,
 }
 

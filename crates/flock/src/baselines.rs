@@ -21,12 +21,6 @@ use loft_core::{
 /// [`OptimizeError::ScheduleTooShort`] (it would silently do less than asked), and
 /// `Budget::evaluations(0)` with [`OptimizeError::BudgetTooSmall`].
 ///
-/// (With `Budget::unlimited()` the executor still takes one step after the initial
-/// population, as it cannot learn from a solver that its schedule ends at iteration
-/// 0; the step evaluates nothing and ends the schedule, so the outcome reports
-/// `iterations = 1`. The population, the evaluations and every flight are the same
-/// whatever the budget.)
-///
 /// ```
 /// use loft_core::{Budget, NoopObserver, OptimizeError, Optimizer};
 /// use loft_flock::{ConstantWeights, DecisionProblem, Scenario};
@@ -316,8 +310,9 @@ mod tests {
         assert_eq!(out.evaluations.total(), 1);
         assert_eq!(out.first_front, [0]);
         assert_eq!(out.termination, Termination::ScheduleComplete);
-        // The initial population, then the step that ends the schedule.
-        assert_eq!(rec.records.len(), 2);
+        // The initial population is the whole schedule: no iteration after it.
+        assert_eq!(out.iterations, 0);
+        assert_eq!(rec.records.len(), 1);
         assert_eq!(rec.records[0].population, out.population);
         // Budgets its one-evaluation schedule honours give the same outcome.
         for budget in [Budget::evaluations(1), Budget::iterations(0)] {

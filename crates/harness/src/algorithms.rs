@@ -207,10 +207,9 @@ impl EqualBudget {
     /// [`HarnessError::Optimizer`] if parameters are rejected;
     /// [`HarnessError::InvalidOption`] for [`Algorithm::Constant`].
     pub fn optimizer(&self, algorithm: Algorithm) -> Result<(Box<dyn Optimizer>, Budget)> {
-        let fail = |e: &dyn std::fmt::Display| HarnessError::Optimizer {
+        let fail = |e: crate::errors::BoxedError| HarnessError::Configuration {
             algorithm: algorithm.name().into(),
-            problem: "(configuration)".into(),
-            message: e.to_string(),
+            source: e,
         };
         let mpio = || -> MpioParams {
             MpioParams {
@@ -226,11 +225,11 @@ impl EqualBudget {
                     shared: mpio(),
                     ..ModifiedMpioParams::paper()
                 };
-                let o = ModifiedMpio::new(params).map_err(|e| fail(&e))?;
+                let o = ModifiedMpio::new(params).map_err(|e| fail(e.into()))?;
                 (Box::new(o), Budget::unlimited())
             }
             Algorithm::Mpio => {
-                let o = BasicMpio::new(mpio()).map_err(|e| fail(&e))?;
+                let o = BasicMpio::new(mpio()).map_err(|e| fail(e.into()))?;
                 (Box::new(o), Budget::unlimited())
             }
             Algorithm::Nsga2 => {
@@ -242,7 +241,7 @@ impl EqualBudget {
                         .crossover_eta(20.0)
                         .mutation_eta(20.0)
                 };
-                let o = Nsga2::new(params).map_err(|e| fail(&e))?;
+                let o = Nsga2::new(params).map_err(|e| fail(e.into()))?;
                 (Box::new(o), Budget::evaluations(self.base_evaluations))
             }
             Algorithm::Constant => {

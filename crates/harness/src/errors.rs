@@ -1,8 +1,35 @@
 //! Typed errors of loft-harness. Every message is one line that names the
-//! cause (file, row and column; option and value; algorithm and problem), as
-//! the command line prints it.
+//! cause (file, row and column; option and value; algorithm and problem).
+//! An error that wraps a lower one keeps it as its `source` and does not
+//! repeat it in its own message: [`error_chain`] joins the chain into the one
+//! line the command line prints.
 
 use thiserror::Error;
+
+/// A lower error of any kind, kept as a source.
+pub type BoxedError = Box<dyn std::error::Error + Send + Sync + 'static>;
+
+/// The error and its sources, joined by `": "`: the one line the command line
+/// prints.
+///
+/// ```
+/// use loft_harness::{error_chain, HarnessError};
+/// let e = HarnessError::Read {
+///     file: "p.csv".into(),
+///     source: std::io::Error::new(std::io::ErrorKind::NotFound, "No such file"),
+/// };
+/// assert_eq!(error_chain(&e), "p.csv: cannot read: No such file");
+/// ```
+pub fn error_chain(error: &(dyn std::error::Error + 'static)) -> String {
+    let mut line = error.to_string();
+    let mut source = error.source();
+    while let Some(e) = source {
+        line.push_str(": ");
+        line.push_str(&e.to_string());
+        source = e.source();
+    }
+    line
+}
 
 /// Bad input to a statistics routine.
 #[derive(Error, Debug, Clone, PartialEq)]
@@ -40,12 +67,21 @@ pub enum StatsError {
 #[non_exhaustive]
 pub enum HarnessError {
     /// A file (or stdin) that cannot be read.
-    #[error("{file}: cannot read: {message}")]
+    #[error("{file}: cannot read")]
     Read {
-        /// The file as given (`-` is stdin).
+        /// The file as given (`<stdin>` for stdin).
         file: String,
         /// The operating system's reason.
-        message: String,
+        #[source]
+        source: std::io::Error,
+    },
+    /// A file whose bytes are not UTF-8.
+    #[error("{file}: cannot read: line {line} is not valid UTF-8")]
+    NotUtf8 {
+        /// The file as given.
+        file: String,
+        /// 1-based line of the first invalid byte.
+        line: usize,
     },
     /// A cell of a CSV file that is not a finite number.
     #[error("{file}: row {row}, column {column}: {message}")]
@@ -124,48 +160,90 @@ pub enum HarnessError {
         reason: String,
     },
     /// A scenario file that cannot be used.
-    #[error("scenario {file}: {message}")]
+    #[error("scenario {file}")]
     Scenario {
         /// The file as given.
         file: String,
-        /// The scenario's error (names field and value).
-        message: String,
+        /// The scenario's error (names field and value; boxed, as above).
+        #[source]
+        source: Box<loft_flock::ScenarioError>,
     },
-    /// An optimizer that cannot be built or that failed on a problem.
-    #[error("{algorithm} on {problem}: {message}")]
+    /// A scenario whose optimizer preset the harness does not know.
+    #[error("scenario {file}: optimizer.preset = \"{preset}\" is unknown (known: paper)")]
+    UnknownPreset {
+        /// The file as given.
+        file: String,
+        /// The preset named.
+        preset: String,
+    },
+    /// An optimizer whose parameters are rejected.
+    #[error("cannot build {algorithm}")]
+    Configuration {
+        /// The algorithm's name.
+        algorithm: String,
+        /// The parameter error.
+        #[source]
+        source: BoxedError,
+    },
+    /// An optimizer run that failed on a problem.
+    #[error("{algorithm} on {problem}")]
     Optimizer {
         /// The algorithm's name.
         algorithm: String,
         /// The problem's name.
         problem: String,
-        /// What went wrong.
-        message: String,
+        /// What went wrong (boxed: it is large, and errors travel by value).
+        #[source]
+        source: Box<loft_core::OptimizeError>,
+    },
+    /// An outcome from which Eq. 24 cannot choose (no first front).
+    #[error("{algorithm} on {problem}: Eq. 24 cannot choose from an empty first front")]
+    NoChoice {
+        /// The algorithm's name.
+        algorithm: String,
+        /// The problem's name.
+        problem: String,
     },
     /// A flight that failed.
-    #[error("flight of {algorithm} (seed {seed}): {message}")]
+    #[error("flight of {algorithm} (seed {seed})")]
     Flight {
         /// The algorithm's name.
         algorithm: String,
         /// The flight's seed.
         seed: u64,
-        /// What went wrong.
-        message: String,
+        /// What went wrong (boxed, as above).
+        #[source]
+        source: Box<loft_flock::FlockError>,
     },
     /// An indicator that cannot be computed on the given sets.
-    #[error("{indicator}: {message}")]
+    #[error("{indicator}")]
     Indicator {
         /// The indicator's name.
         indicator: String,
-        /// What went wrong.
-        message: String,
+        /// What went wrong (an indicator or Pareto-tools error).
+        #[source]
+        source: BoxedError,
+    },
+    /// An exact hypervolume whose cost grows beyond the work limit.
+    #[error(
+        "hypervolume: the exact value of {points} points in {objectives} objectives is too costly \
+         (its work grows exponentially with the objectives); give --monte-carlo SAMPLES for an \
+         estimate with its standard error"
+    )]
+    HypervolumeTooCostly {
+        /// Points that enter the computation.
+        points: usize,
+        /// Objectives.
+        objectives: usize,
     },
     /// An output folder or file that cannot be written.
-    #[error("cannot write {path}: {message}")]
+    #[error("cannot write {path}")]
     Output {
         /// The path.
         path: String,
-        /// The operating system's reason.
-        message: String,
+        /// The reason (the operating system's, or a plotting or serialisation error).
+        #[source]
+        source: BoxedError,
     },
     /// An output folder that loft will not replace (a user's files, a file,
     /// a symbolic link).

@@ -85,9 +85,9 @@ pub fn flight_controller(
 pub fn scenario_budget(scenario: &Scenario, source: &str) -> Result<EqualBudget> {
     match scenario.optimizer.preset.as_str() {
         "paper" => Ok(EqualBudget::paper()),
-        other => Err(HarnessError::Scenario {
+        other => Err(HarnessError::UnknownPreset {
             file: source.into(),
-            message: format!("optimizer.preset = \"{other}\" is unknown (known: paper)"),
+            preset: other.into(),
         }),
     }
 }
@@ -204,7 +204,7 @@ pub(crate) fn flight_bytes(scenario: &Scenario) -> u128 {
 pub(crate) fn validate_scenario(scenario: &Scenario, source: &str) -> Result<()> {
     scenario.validate().map_err(|e| HarnessError::Scenario {
         file: source.into(),
-        message: e.to_string(),
+        source: Box::new(e),
     })
 }
 
@@ -237,11 +237,11 @@ pub fn fly_once(
     let scenario = jittered_scenario(scenario, jitter, seed)?;
     let (controller, decision_budget) = flight_controller(algorithm, budget)?;
     let clock = Instant::now();
-    let flight = fly(&scenario, controller.as_ref(), decision_budget, seed).map_err(|e| {
+    let flight = fly(&scenario, controller.as_ref(), decision_budget, seed).map_err(|source| {
         HarnessError::Flight {
             algorithm: algorithm.name().into(),
             seed,
-            message: e.to_string(),
+            source: Box::new(source),
         }
     })?;
     let wall_seconds = clock.elapsed().as_secs_f64();
@@ -335,7 +335,7 @@ pub fn fly_once_logged(
     let (controller, decision_budget) = flight_controller(algorithm, budget)?;
     let output = |e: io::Error| HarnessError::Output {
         path: log_name.into(),
-        message: e.to_string(),
+        source: e.into(),
     };
     let clock = Instant::now();
     let mut sink = LogAndKeep {
@@ -352,10 +352,14 @@ pub fn fly_once_logged(
     )
     .map_err(|e| match e {
         StreamError::Sink { source, .. } => output(source),
-        other => HarnessError::Flight {
+        StreamError::Flight(source) => HarnessError::Flight {
             algorithm: algorithm.name().into(),
             seed,
-            message: other.to_string(),
+            source: Box::new(source),
+        },
+        other => HarnessError::Output {
+            path: log_name.into(),
+            source: other.into(),
         },
     })?;
     let wall_seconds = clock.elapsed().as_secs_f64();
@@ -396,7 +400,7 @@ pub fn fly_once_into(
     let shown = folder.target().join(relative).display().to_string();
     let output = |e: io::Error| HarnessError::Output {
         path: shown.clone(),
-        message: e.to_string(),
+        source: e.into(),
     };
     let file = File::create(folder.file(relative)?).map_err(output)?;
     let mut log = BufWriter::new(file);
@@ -563,8 +567,8 @@ mod tests {
             )
             .unwrap_err();
             assert!(
-                matches!(e, HarnessError::Output { ref path, ref message }
-                    if path == "out/f/flight.csv" && message == "no space left"),
+                matches!(e, HarnessError::Output { ref path, ref source }
+                    if path == "out/f/flight.csv" && source.to_string() == "no space left"),
                 "{e:?}"
             );
         }

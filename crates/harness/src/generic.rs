@@ -9,7 +9,7 @@
 
 use std::time::Instant;
 
-use loft_core::{derive_seed, IterationView, Observer};
+use loft_core::{derive_seed, Control, IterationView, Observer};
 use loft_problems::BenchmarkProblem;
 use serde::{Deserialize, Serialize};
 
@@ -175,7 +175,7 @@ impl PreparedProblem {
             "--front-points",
             &front_points.to_string(),
             &format!("the true-front sample of {}", problem.name()),
-            true_front_bytes(front_points as u128, problem.objectives() as u128),
+            true_front_bytes(front_points as u128, problem.objective_count() as u128),
         )?;
         Ok(Self::from_problem(problem, front_points))
     }
@@ -197,14 +197,14 @@ impl PreparedProblem {
 
     /// Number of objectives.
     pub fn objective_count(&self) -> usize {
-        self.problem.objectives()
+        self.problem.objective_count()
     }
 }
 
-fn indicator_error(indicator: &str, e: impl std::fmt::Display) -> HarnessError {
+fn indicator_error(indicator: &str, e: loft_indicators::IndicatorError) -> HarnessError {
     HarnessError::Indicator {
         indicator: indicator.into(),
-        message: e.to_string(),
+        source: e.into(),
     }
 }
 
@@ -233,7 +233,7 @@ fn bounded_hypervolume(
 /// # Errors
 /// [`HarnessError::Indicator`] for inconsistent dimensions.
 pub fn front_indicators(front: &[f64], problem: &PreparedProblem) -> Result<FrontIndicators> {
-    let m = problem.objectives();
+    let m = problem.objective_count();
     let z = &problem.true_front;
     if front.is_empty() {
         return Ok(FrontIndicators {
@@ -272,9 +272,13 @@ struct CurveObserver<'a> {
 }
 
 impl Observer for CurveObserver<'_> {
-    fn observe(&mut self, view: &IterationView<'_>) {
-        let m = view.objectives;
-        let front = feasible_front(view.objective_values, view.violations, m);
+    fn observe(&mut self, view: &IterationView<'_>) -> Control {
+        let m = view.population.objective_count;
+        let front = feasible_front(
+            view.population.objective_values,
+            view.population.violations,
+            m,
+        );
         let (hypervolume, igd) = if front.is_empty() {
             (0.0, f64::INFINITY)
         } else {
@@ -288,6 +292,7 @@ impl Observer for CurveObserver<'_> {
             hypervolume,
             igd,
         });
+        Control::Continue
     }
 }
 
@@ -395,7 +400,7 @@ fn check_generic_memory(
 ) -> Result<()> {
     let points = config.front_points as u128;
     for (name, p) in config.problems.iter().zip(problems) {
-        let m = p.objectives() as u128;
+        let m = p.objective_count() as u128;
         let (option, value) = if m > points {
             ("--problems", name.clone())
         } else {
@@ -410,7 +415,7 @@ fn check_generic_memory(
     }
     let widest = problems
         .iter()
-        .map(|p| (p.dimension() + p.objectives()) as u128)
+        .map(|p| (p.dimension() + p.objective_count()) as u128)
         .max()
         .unwrap_or(0);
     let threads = RunOptions::default().thread_count().unwrap_or(1) as u128;
@@ -469,13 +474,13 @@ pub fn run_generic(config: &GenericConfig, options: RunOptions) -> Result<Generi
         let problem_ref: &dyn loft_core::Problem = problem.problem.as_ref();
         let outcome = optimizer
             .run(problem_ref, run_budget, seed, &mut observer)
-            .map_err(|e| HarnessError::Optimizer {
+            .map_err(|source| HarnessError::Optimizer {
                 algorithm: algorithm.name().into(),
                 problem: problem.name.clone(),
-                message: e.to_string(),
+                source: Box::new(source),
             })?;
         let wall_seconds = clock.elapsed().as_secs_f64();
-        let m = problem.objectives();
+        let m = problem.objective_count();
         let front = feasible_front(
             outcome.population.objective_matrix(),
             outcome.population.violations(),

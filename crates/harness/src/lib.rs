@@ -21,7 +21,7 @@ pub mod snapshot;
 pub mod stats;
 
 pub use algorithms::{Algorithm, EqualBudget};
-pub use errors::{HarnessError, Result, StatsError};
+pub use errors::{error_chain, BoxedError, HarnessError, Result, StatsError};
 pub use fronts::feasible_front;
 pub use limits::available_memory;
 pub use output::{

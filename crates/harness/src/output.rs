@@ -87,10 +87,10 @@ pub struct OutputFolder {
     committed: bool,
 }
 
-fn io_error(path: &Path, error: impl std::fmt::Display) -> HarnessError {
+fn io_error(path: &Path, error: impl Into<crate::errors::BoxedError>) -> HarnessError {
     HarnessError::Output {
         path: path.display().to_string(),
-        message: error.to_string(),
+        source: error.into(),
     }
 }
 
@@ -646,7 +646,7 @@ mod signals {
         let mut signals =
             Signals::new([SIGINT, SIGTERM, SIGHUP]).map_err(|e| HarnessError::Output {
                 path: "signal handlers".into(),
-                message: e.to_string(),
+                source: e.into(),
             })?;
         std::thread::Builder::new()
             .name("loft-signals".into())
@@ -660,7 +660,7 @@ mod signals {
             })
             .map_err(|e| HarnessError::Output {
                 path: "signal handlers".into(),
-                message: e.to_string(),
+                source: e.into(),
             })?;
         Ok(())
     }

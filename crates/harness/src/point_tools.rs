@@ -12,7 +12,7 @@ fn matrix(points: &PointSet) -> Result<ObjectiveMatrix<'_>> {
     // The CSV reader already rejects non-finite cells; this cannot fail for a parsed set.
     ObjectiveMatrix::new(&points.values, points.objectives).map_err(|e| HarnessError::Indicator {
         indicator: "non-dominated sort".into(),
-        message: e.to_string(),
+        source: e.into(),
     })
 }
 

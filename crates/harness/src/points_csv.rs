@@ -59,15 +59,15 @@ pub fn read_points(path: &str) -> Result<PointSet> {
         let mut bytes = Vec::new();
         std::io::stdin()
             .read_to_end(&mut bytes)
-            .map_err(|e| HarnessError::Read {
+            .map_err(|source| HarnessError::Read {
                 file: name.into(),
-                message: e.to_string(),
+                source,
             })?;
         bytes
     } else {
-        std::fs::read(Path::new(path)).map_err(|e| HarnessError::Read {
+        std::fs::read(Path::new(path)).map_err(|source| HarnessError::Read {
             file: path.into(),
-            message: e.to_string(),
+            source,
         })?
     };
     parse_point_bytes(&bytes, name)
@@ -77,7 +77,7 @@ pub fn read_points(path: &str) -> Result<PointSet> {
 /// line of the first invalid byte), then [`parse_points`].
 ///
 /// # Errors
-/// [`HarnessError::Read`] for bytes that are not UTF-8, and everything
+/// [`HarnessError::NotUtf8`] for bytes that are not UTF-8, and everything
 /// [`parse_points`] returns.
 ///
 /// ```
@@ -94,9 +94,9 @@ pub fn parse_point_bytes(bytes: &[u8], file: &str) -> Result<PointSet> {
             .iter()
             .filter(|&&b| b == b'\n')
             .count();
-        HarnessError::Read {
+        HarnessError::NotUtf8 {
             file: file.into(),
-            message: format!("line {line} is not valid UTF-8"),
+            line,
         }
     })?;
     parse_points(text, file)
@@ -325,8 +325,6 @@ mod tests {
     fn missing_file_is_a_read_error() {
         let e = read_points("/nonexistent/loft/points.csv").unwrap_err();
         assert!(matches!(e, HarnessError::Read { .. }));
-        assert!(e
-            .to_string()
-            .starts_with("/nonexistent/loft/points.csv: cannot read:"));
+        assert!(crate::error_chain(&e).starts_with("/nonexistent/loft/points.csv: cannot read: "));
     }
 }

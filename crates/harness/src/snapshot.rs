@@ -239,22 +239,21 @@ fn solve(
 ) -> Result<RawRun> {
     let outcome = optimizer
         .run(problem, budget, seed, &mut NoopObserver)
-        .map_err(|e| HarnessError::Optimizer {
+        .map_err(|source| HarnessError::Optimizer {
             algorithm: algorithm.into(),
             problem: problem.name().into(),
-            message: e.to_string(),
+            source: Box::new(source),
         })?;
-    let m = problem.objectives();
+    let m = problem.objective_count();
     let front = feasible_front(
         outcome.population.objective_matrix(),
         outcome.population.violations(),
         m,
     );
     let choice = select_decision(&outcome.population, &outcome.first_front).ok_or_else(|| {
-        HarnessError::Optimizer {
+        HarnessError::NoChoice {
             algorithm: algorithm.into(),
             problem: problem.name().into(),
-            message: "Eq. 24 cannot choose from the outcome".into(),
         }
     })?;
     let f = outcome.population.objectives(choice.index);
@@ -360,18 +359,20 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
     // 2. Frozen problems.
     let mut problems = Vec::new();
     for &step in &decision_steps {
-        let snapshot = flight.snapshot(step).map_err(|e| HarnessError::Flight {
-            algorithm: config.reference_algorithm.name().into(),
-            seed: flight_seed,
-            message: e.to_string(),
-        })?;
+        let snapshot = flight
+            .snapshot(step)
+            .map_err(|source| HarnessError::Flight {
+                algorithm: config.reference_algorithm.name().into(),
+                seed: flight_seed,
+                source: Box::new(source),
+            })?;
         for uav in 0..snapshot.states.len() {
             let problem = snapshot
                 .decision_problem(&config.scenario, uav)
-                .map_err(|e| HarnessError::Flight {
+                .map_err(|source| HarnessError::Flight {
                     algorithm: config.reference_algorithm.name().into(),
                     seed: flight_seed,
-                    message: e.to_string(),
+                    source: Box::new(source),
                 })?;
             let record = flight.record(step, uav);
             problems.push(FrozenProblem {
@@ -411,24 +412,23 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
     })?;
     // 4. Long reference runs: NSGA-II and the modified MPIO, two seeds each.
     let reference_evaluations = reference_evaluations(config, &budget)?;
-    let long_nsga2 =
-        Nsga2::new(Nsga2Params::new().population(100)).map_err(|e| HarnessError::Optimizer {
+    let long_nsga2 = Nsga2::new(Nsga2Params::new().population(100)).map_err(|e| {
+        HarnessError::Configuration {
             algorithm: "nsga2 (reference)".into(),
-            problem: "(configuration)".into(),
-            message: e.to_string(),
-        })?;
+            source: e.into(),
+        }
+    })?;
     let long_hmpio_params = ModifiedMpioParams::for_budget(reference_evaluations, 100)
         .or_else(|_| ModifiedMpioParams::for_budget(reference_evaluations, 20))
-        .map_err(|e| HarnessError::Optimizer {
+        .map_err(|e| HarnessError::Configuration {
             algorithm: "hmpio (reference)".into(),
-            problem: "(configuration)".into(),
-            message: e.to_string(),
+            source: e.into(),
         })?;
-    let long_hmpio = ModifiedMpio::new(long_hmpio_params).map_err(|e| HarnessError::Optimizer {
-        algorithm: "hmpio (reference)".into(),
-        problem: "(configuration)".into(),
-        message: e.to_string(),
-    })?;
+    let long_hmpio =
+        ModifiedMpio::new(long_hmpio_params).map_err(|e| HarnessError::Configuration {
+            algorithm: "hmpio (reference)".into(),
+            source: e.into(),
+        })?;
     let long_runs = run_indexed(
         &format!("{} (reference fronts)", config.name),
         problems.len() * 4,
@@ -488,12 +488,12 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
             let hv = loft_indicators::hypervolume(&normalised, 2, &[NORMALISED_REFERENCE; 2])
                 .map_err(|e| HarnessError::Indicator {
                     indicator: "hv".into(),
-                    message: e.to_string(),
+                    source: e.into(),
                 })?;
             let igd = loft_indicators::igd(&normalised, &reference, 2).map_err(|e| {
                 HarnessError::Indicator {
                     indicator: "igd".into(),
-                    message: e.to_string(),
+                    source: e.into(),
                 }
             })?;
             (hv, igd)

@@ -44,6 +44,7 @@ proptest! {
                 prop_assert!(matches!(
                     e,
                     HarnessError::Read { .. }
+                        | HarnessError::NotUtf8 { .. }
                         | HarnessError::Cell { .. }
                         | HarnessError::RaggedRow { .. }
                         | HarnessError::EmptyFile { .. }

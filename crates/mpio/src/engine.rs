@@ -18,7 +18,7 @@
 //!
 //! Table 2 gives `58 + Σ_{k=1}^{19} (58 - 2k) = 780` base evaluations and 20
 //! final pigeons, both lines of Eq. 27. The tags in brackets are the
-//! readings of the paper recorded in `docs/paper-map.md`.
+//! readings of the paper recorded in `docs/paper-reading.md`.
 //!
 //! **The doomed are skipped, not updated.** They hold the worst ranks, so no
 //! follower learns from them, and Step 6 deletes them whatever their update
@@ -185,7 +185,7 @@ pub fn schedule(params: &ValidMpioParams, resize_hint: &str) -> Schedule {
 }
 
 /// The initial flock (iteration 0): positions and velocities drawn uniformly
-/// ([A32]), every pigeon evaluated.
+/// (\[A32\]), every pigeon evaluated.
 ///
 /// # Errors
 /// Evaluation errors.

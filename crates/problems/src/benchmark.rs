@@ -13,14 +13,14 @@ use loft_core::{EvaluationError, Problem, ProblemError};
 /// use loft_problems::{BenchmarkProblem, Zdt1};
 /// use loft_core::Problem;
 /// let zdt1 = Zdt1::new();
-/// assert_eq!((zdt1.dimension(), zdt1.objectives()), (30, 2));
+/// assert_eq!((zdt1.dimension(), zdt1.objective_count()), (30, 2));
 /// let front = zdt1.true_front(101);                  // row-major, 2 columns
 /// assert_eq!(front.len(), 202);
 /// assert_eq!(zdt1.reference_point(), vec![1.1, 1.1]);
 /// assert!((zdt1.true_hypervolume().unwrap() - 0.876667).abs() < 1e-6);
 /// ```
 pub trait BenchmarkProblem: Problem + Send {
-    /// A sample of the true Pareto front, row-major with `objectives()`
+    /// A sample of the true Pareto front, row-major with `objective_count()`
     /// columns: mutually non-dominated points spread ~uniformly along the
     /// front (each problem documents how). At most `points` rows; exactly
     /// `points` except where a lattice comes in fixed sizes (DTLZ with

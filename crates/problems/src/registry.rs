@@ -118,7 +118,7 @@ pub fn names() -> Vec<String> {
 /// ```
 /// use loft_problems::{by_name, ProblemsError};
 /// let p = by_name("dtlz2:5")?;
-/// assert_eq!((p.name(), p.objectives(), p.dimension()), ("dtlz2:5", 5, 14));
+/// assert_eq!((p.name(), p.objective_count(), p.dimension()), ("dtlz2:5", 5, 14));
 /// assert_eq!(by_name("DTLZ2")?.name(), "dtlz2:3");
 /// let err = by_name("zdt5").err().unwrap();
 /// assert!(matches!(err, ProblemsError::UnknownProblem { .. }));

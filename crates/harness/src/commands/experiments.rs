@@ -28,7 +28,7 @@ pub fn load_scenario(path: Option<&Path>) -> Result<(Scenario, String)> {
         Some(p) => {
             let scenario = Scenario::from_path(p).map_err(|e| HarnessError::Scenario {
                 file: p.display().to_string(),
-                message: e.to_string(),
+                source: Box::new(e),
             })?;
             Ok((scenario, p.display().to_string()))
         }
@@ -187,7 +187,7 @@ pub fn fly(options: &FlyOptions) -> Result<String> {
     let json =
         serde_json::to_string_pretty(logged.metrics()).map_err(|e| HarnessError::Output {
             path: target.join("metrics.json").display().to_string(),
-            message: e.to_string(),
+            source: e.into(),
         })?;
     folder.write("metrics.json", json)?;
     let figures = match logged.run {

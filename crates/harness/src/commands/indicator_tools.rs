@@ -23,10 +23,10 @@ fn check_columns(points: &PointSet, file: &str, expected: usize, what: &str) -> 
     Ok(())
 }
 
-fn indicator_error(indicator: &str, e: impl std::fmt::Display) -> HarnessError {
+fn indicator_error(indicator: &str, e: loft_indicators::IndicatorError) -> HarnessError {
     HarnessError::Indicator {
         indicator: indicator.into(),
-        message: e.to_string(),
+        source: e.into(),
     }
 }
 
@@ -97,14 +97,7 @@ pub fn hv(
             .map_err(|e| match e {
                 loft_indicators::IndicatorError::TooCostly {
                     objectives, points, ..
-                } => indicator_error(
-                    "hypervolume",
-                    format!(
-                        "the exact value of {points} points in {objectives} objectives is too \
-                         costly (its work grows exponentially with the objectives); give \
-                         --monte-carlo SAMPLES for an estimate with its standard error"
-                    ),
-                ),
+                } => HarnessError::HypervolumeTooCostly { points, objectives },
                 e => indicator_error("hypervolume", e),
             })?,
         ),
@@ -155,7 +148,7 @@ fn check_problem_columns(
     problem: &dyn loft_problems::BenchmarkProblem,
     name: &str,
 ) -> Result<()> {
-    let m = problem.objectives();
+    let m = problem.objective_count();
     if points.objectives != m {
         return Err(HarnessError::InvalidOption {
             option: "--problem".into(),
@@ -217,9 +210,9 @@ pub fn igd(
                 "--points",
                 &points_on_front.to_string(),
                 &format!("the true-front sample of {}", p.name()),
-                true_front_bytes(points_on_front as u128, p.objectives() as u128),
+                true_front_bytes(points_on_front as u128, p.objective_count() as u128),
             )?;
-            (p.true_front(points_on_front), p.objectives())
+            (p.true_front(points_on_front), p.objective_count())
         }
         (Some(_), Some(_)) => {
             return Err(HarnessError::ConflictingOptions {

@@ -101,7 +101,7 @@ pub enum Figure {
 fn draw_error(what: &str, e: impl std::fmt::Display) -> HarnessError {
     HarnessError::Output {
         path: what.to_string(),
-        message: format!("drawing failed: {e}"),
+        source: format!("drawing failed: {e}").into(),
     }
 }
 

@@ -618,7 +618,7 @@ fn write_step_log(
 ) -> Result<()> {
     let output = |e: std::io::Error| HarnessError::Output {
         path: folder.target().join(relative).display().to_string(),
-        message: e.to_string(),
+        source: e.into(),
     };
     let file = std::fs::File::create(folder.file(relative)?).map_err(output)?;
     let mut out = std::io::BufWriter::new(file);
@@ -644,7 +644,7 @@ pub fn write_flocking_report(results: &FlockingResults, folder: &OutputFolder) -
         .to_toml_string()
         .map_err(|e| HarnessError::Output {
             path: folder.target().join("scenario.toml").display().to_string(),
-            message: e.to_string(),
+            source: e.into(),
         })?;
     folder.write("scenario.toml", toml)?;
     for r in &results.runs {

@@ -153,7 +153,7 @@ fn generic_fronts_csv(results: &GenericResults) -> String {
     let m_max = results
         .problems
         .iter()
-        .map(|p| p.objectives())
+        .map(|p| p.objective_count())
         .max()
         .unwrap_or(2);
     let mut columns = vec![
@@ -169,7 +169,7 @@ fn generic_fronts_csv(results: &GenericResults) -> String {
             .problems
             .iter()
             .find(|p| p.name == r.problem)
-            .map(|p| p.objectives())
+            .map(|p| p.objective_count())
             .unwrap_or(m_max);
         for point in r.front.chunks(m) {
             let mut cells = vec![
@@ -286,7 +286,7 @@ fn summary_markdown(
     for ((name, cs), p) in comparisons.iter().zip(&results.problems) {
         s.push_str(&format!(
             "## {name} ({} objectives, HV reference point ({}){})\n\n",
-            p.objectives(),
+            p.objective_count(),
             p.reference_point
                 .iter()
                 .map(|v| format_number(*v))
@@ -362,7 +362,7 @@ fn median_curve(
 
 fn figures(results: &GenericResults, folder: &OutputFolder) -> Result<()> {
     for p in &results.problems {
-        let m = p.objectives();
+        let m = p.objective_count();
         let safe = p.name.replace([':', '/'], "-");
         // Fronts of seed 0 against the true front (first two objectives).
         let mut series = vec![Series {

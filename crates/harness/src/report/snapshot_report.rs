@@ -525,8 +525,12 @@ pub fn write_snapshot_report(results: &SnapshotResults, folder: &OutputFolder) -
         .reference_flight
         .write_csv(&mut csv)
         .map_err(|e| HarnessError::Output {
-            path: "reference-flight.csv".into(),
-            message: e.to_string(),
+            path: folder
+                .target()
+                .join("reference-flight.csv")
+                .display()
+                .to_string(),
+            source: e.into(),
         })?;
     folder.write("reference-flight.csv", csv)?;
     let summary = summary_markdown(results)?;
