@@ -2,18 +2,9 @@
 //! `/proc/thread-self/schedstat` (Linux): on a shared machine criterion's wall-clock
 //! figures include the time other processes hold the core, this does not.
 //!
-//! `cargo run --release -p loft-flock --example cpu_timing`
-use loft_core::{Budget, Evaluation, Problem};
-use loft_flock::{fly, ConstantWeights, DecisionProblem, Integrator, Scenario};
-
-fn cpu_ns() -> Option<u64> {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()?
-        .split_whitespace()
-        .next()?
-        .parse()
-        .ok()
-}
+//! `cargo run --release -p loft-tools --bin flock-cpu-timing`
+use loft::core::{Budget, Evaluation, Problem};
+use loft::flock::{fly, ConstantWeights, DecisionProblem, Integrator, Scenario};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let paper = Scenario::paper();
@@ -28,14 +19,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let n = 2_000_000u64;
         let mut w = [0.9, 0.3, 0.7, 0.5, 0.2];
         let mut checksum = 0.0;
-        let (cpu0, wall0) = (cpu_ns(), std::time::Instant::now());
+        let (cpu0, wall0) = (loft_tools::thread_cpu_ns(), std::time::Instant::now());
         for i in 0..n {
             w[0] = (i % 100) as f64 / 100.0;
             problem.evaluate(&w, &mut out)?;
             checksum += out.objectives()[1];
         }
         let wall = wall0.elapsed().as_nanos() as f64 / n as f64;
-        match (cpu0, cpu_ns()) {
+        match (cpu0, loft_tools::thread_cpu_ns()) {
             (Some(a), Some(b)) => println!(
                 "{integrator:?}, 10 sub-steps: {:.0} ns CPU, {wall:.0} ns wall per evaluation (checksum {checksum:.1})",
                 (b - a) as f64 / n as f64

@@ -7,16 +7,16 @@
 //! A random-search row (the non-dominated set of as many uniform samples)
 //! puts the numbers in context.
 //!
-//! Run: `cargo run --release -p loft-hmpio --example compare_25k [seeds]`
+//! Run: `cargo run --release -p loft-tools --bin compare-25k [seeds]`
 //! (default 11 seeds). The table is in `docs/performance.md`.
 
-use loft_core::{rng_from_seed, Budget, Evaluation, NoopObserver, Optimizer};
-use loft_hmpio::{ModifiedMpio, ModifiedMpioParams};
-use loft_indicators::{hypervolume, igd};
-use loft_mpio::{BasicMpio, MpioParams};
-use loft_nsga2::{Nsga2, Nsga2Params};
-use loft_pareto::{constrained_non_dominated_sort, ObjectiveMatrix, SortAlgorithm};
-use loft_problems::{BenchmarkProblem, Bnh, Tnk, Zdt1};
+use loft::core::{rng_from_seed, Budget, Evaluation, NoopObserver, Optimizer};
+use loft::hmpio::{ModifiedMpio, ModifiedMpioParams};
+use loft::indicators::{hypervolume, igd};
+use loft::mpio::{BasicMpio, MpioParams};
+use loft::nsga2::{Nsga2, Nsga2Params};
+use loft::pareto::{constrained_non_dominated_sort, ObjectiveMatrix, SortAlgorithm};
+use loft::problems::{BenchmarkProblem, Bnh, Tnk, Zdt1};
 
 /// (hypervolume, IGD) of the feasible members of a first front given as
 /// row-major objectives.

@@ -3,12 +3,12 @@
 //! memory (`fly` then `Flight::write_csv`): the two write the same bytes; compare their
 //! peak memory with `/usr/bin/time -v`.
 //!
-//! `cargo run --release -p loft-flock --example step_log -- SCENARIO.toml OUT.csv [--stored]`
+//! `cargo run --release -p loft-tools --bin step-log -- SCENARIO.toml OUT.csv [--stored]`
 use std::fs::File;
 use std::io::{BufWriter, Write};
 
-use loft_core::Budget;
-use loft_flock::{fly, fly_with_sink, ConstantWeights, CsvStepLog, Scenario};
+use loft::core::Budget;
+use loft::flock::{fly, fly_with_sink, ConstantWeights, CsvStepLog, Scenario};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();

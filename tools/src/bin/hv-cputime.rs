@@ -3,21 +3,16 @@
 //! how loaded a shared machine is. The criterion bench `benches/indicators.rs`
 //! is the reference measurement; this is its quick companion.
 //!
-//! `cargo run --release -p loft-indicators --example hv_cputime`
+//! `cargo run --release -p loft-tools --bin hv-cputime`
 //!
 //! With an argument `M` it is instead a profiling driver (for `perf record` or
 //! `valgrind --tool=callgrind target/release/examples/hv_cputime M`): a fixed
 //! number of hypervolumes (400 for M <= 4, 20 otherwise) of the same 1,000
 //! points in M objectives, without timing; it prints their mean.
 
-use loft_core::seeding::rng_from_seed;
-use loft_indicators::{hypervolume, hypervolume_with, HypervolumeAlgorithm};
+use loft::core::seeding::rng_from_seed;
+use loft::indicators::{hypervolume, hypervolume_with, HypervolumeAlgorithm};
 use rand::Rng;
-
-fn cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
-}
 
 fn sphere(n: usize, m: usize, seed: u64) -> Vec<f64> {
     let mut rng = rng_from_seed(seed);
@@ -64,7 +59,7 @@ fn main() {
         (4, 1_000, HypervolumeAlgorithm::Wfg),
         (5, 1_000, HypervolumeAlgorithm::WfgSweepBase),
     ];
-    let Some(_) = cpu_ns() else {
+    let Some(_) = loft_tools::thread_cpu_ns() else {
         eprintln!("no /proc/thread-self/schedstat on this system");
         return;
     };
@@ -75,7 +70,7 @@ fn main() {
         // enough repetitions to make its granularity irrelevant.
         let mut value = 0.0;
         let mut reps = 0u64;
-        let t0 = cpu_ns().unwrap_or(0);
+        let t0 = loft_tools::thread_cpu_ns().unwrap_or(0);
         let mut elapsed = 0;
         while elapsed < 400_000_000 || reps < 3 {
             value = if algorithm == HypervolumeAlgorithm::Auto {
@@ -84,7 +79,7 @@ fn main() {
                 hypervolume_with(&points, m, &reference, algorithm).unwrap_or(f64::NAN)
             };
             reps += 1;
-            elapsed = cpu_ns().unwrap_or(0) - t0;
+            elapsed = loft_tools::thread_cpu_ns().unwrap_or(0) - t0;
         }
         println!(
             "{m}-D N = {n:>7} {algorithm:?}: {:>9.3} ms CPU per call ({reps} calls), hv = {value:.6}",

@@ -8,21 +8,16 @@
 //! patterns of the final populations) so that two builds can be checked to
 //! give identical results.
 //!
-//! `cargo run --release -p loft-hmpio --example paper_call -- <hmpio|mpio|nsga2> [calls]`
+//! `cargo run --release -p loft-tools --bin paper-call -- <hmpio|mpio|nsga2> [calls]`
 //!
 //! The problem is ZDT1 with 5 variables as a closure, as in the benches;
 //! hmpio and mpio run Table 2 (`paper`, 780 base evaluations), NSGA-II
 //! `paper_equal_budget` stopped at 780 evaluations; call `i` uses seed `i`.
 
-use loft_core::{Bounds, Budget, FnProblem, NoopObserver, Optimizer, Outcome, Problem};
-use loft_hmpio::{ModifiedMpio, ModifiedMpioParams};
-use loft_mpio::{BasicMpio, MpioParams};
-use loft_nsga2::{Nsga2, Nsga2Params};
-
-fn cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
-}
+use loft::core::{Bounds, Budget, FnProblem, NoopObserver, Optimizer, Outcome, Problem};
+use loft::hmpio::{ModifiedMpio, ModifiedMpioParams};
+use loft::mpio::{BasicMpio, MpioParams};
+use loft::nsga2::{Nsga2, Nsga2Params};
 
 /// ZDT1 with `n` variables (as in the benches).
 fn zdt1(n: usize) -> impl Problem {
@@ -75,14 +70,14 @@ fn main() {
     };
     let problem = zdt1(5);
     let mut hash = 0xcbf2_9ce4_8422_2325u64;
-    let start = cpu_ns();
+    let start = loft_tools::thread_cpu_ns();
     for seed in 0..calls {
         let outcome = optimizer
             .run(&problem, budget, seed, &mut NoopObserver)
             .expect("the run succeeds");
         checksum(&mut hash, &outcome);
     }
-    let per_call = match (start, cpu_ns()) {
+    let per_call = match (start, loft_tools::thread_cpu_ns()) {
         (Some(a), Some(b)) => format!("{:.1} µs CPU per call", (b - a) as f64 / calls as f64 / 1e3),
         _ => "CPU time unavailable".into(),
     };
