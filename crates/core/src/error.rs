@@ -168,7 +168,7 @@ pub enum OptimizeError {
     Evaluation(#[from] EvaluationError),
     /// An optimizer built an inconsistent population.
     #[error(transparent)]
-    Population(#[from] crate::outcome::PopulationError),
+    Population(#[from] PopulationError),
     /// The budget cannot accommodate even the optimizer's initialisation.
     #[error(
         "budget of {given} evaluations is too small for `{optimizer}`: it needs at least {needed}"
@@ -211,5 +211,23 @@ pub enum OptimizeError {
     UnboundedBudget {
         /// The optimizer's name.
         optimizer: String,
+    },
+}
+
+/// Parts that do not make a [`Population`](crate::Population).
+#[derive(thiserror::Error, Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum PopulationError {
+    /// A row-major part whose length is not `candidates × width`.
+    #[error("{part}: {len} values do not make {candidates} rows of {width}")]
+    RaggedParts {
+        /// Which part (`decisions`, `objective values` or `constraint values`).
+        part: &'static str,
+        /// Its length.
+        len: usize,
+        /// The number of candidates (the length of the violations).
+        candidates: usize,
+        /// The row width it should have.
+        width: usize,
     },
 }

@@ -73,7 +73,7 @@ pub use rand;
 
 pub use bounds::Bounds;
 pub use budget::Budget;
-pub use error::{EvaluationError, OptimizeError, ProblemError};
+pub use error::{EvaluationError, OptimizeError, PopulationError, ProblemError};
 pub use evaluator::{CountingProblem, EvaluationCounts, Evaluator, NonFinitePolicy};
 pub use executor::{Executor, Optimizer};
 pub use fn_problem::{FnProblem, FnProblemWithConstraints};
@@ -81,7 +81,7 @@ pub use format::shortest_decimal;
 pub use observer::{
     Control, IterationRecord, IterationView, NoopObserver, Observer, RecordingObserver,
 };
-pub use outcome::{Outcome, Population, PopulationError, PopulationRef, Termination};
+pub use outcome::{Outcome, Population, PopulationRef, Termination};
 pub use problem::{total_violation, Evaluation, Problem};
 pub use rows::{delete_rows, row, row_mut};
 pub use seeding::{derive_seed, rng_from_seed, stream, LoftRng};

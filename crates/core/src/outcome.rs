@@ -5,28 +5,10 @@ use std::io::{self, Write};
 use loft_pareto::{constrained_non_dominated_sort, ObjectiveMatrix, SortAlgorithm};
 use serde::{Deserialize, Serialize};
 
-use crate::error::OptimizeError;
+use crate::error::{OptimizeError, PopulationError};
 use crate::evaluator::EvaluationCounts;
 use crate::format::shortest_decimal;
 use crate::rows::row;
-
-/// Parts that do not make a [`Population`].
-#[derive(thiserror::Error, Debug, Clone, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum PopulationError {
-    /// A row-major part whose length is not `candidates × width`.
-    #[error("{part}: {len} values do not make {candidates} rows of {width}")]
-    RaggedParts {
-        /// Which part (`decisions`, `objective values` or `constraint values`).
-        part: &'static str,
-        /// Its length.
-        len: usize,
-        /// The number of candidates (the length of the violations).
-        candidates: usize,
-        /// The row width it should have.
-        width: usize,
-    },
-}
 
 /// A population stored row-major: `len()` candidates, each with `dimension`
 /// decision variables, `objective_count` objective values, `constraint_count`

@@ -6,7 +6,7 @@ use loft_core::{Bounds, Evaluation, EvaluationError, Problem, ProblemError};
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::errors::FlockError;
+use crate::error::FlockError;
 use crate::flocking::neighbour_set;
 use crate::limits::{MAX_ANGLE, MAX_SPEED, MAX_STATE_COORDINATE};
 use crate::model::UavState;

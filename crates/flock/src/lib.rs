@@ -71,7 +71,7 @@
 
 // Foundations.
 mod angles;
-mod errors;
+mod error;
 pub mod limits;
 
 // The UAV and its flock (Eqs. 3–11, 25–26): the model, then what steers it.
@@ -108,7 +108,7 @@ pub use angles::wrap_angle;
 pub use baselines::{ConstantWeights, RandomSearch, RandomSearchState};
 pub use control::{autopilot_commands, control_input, dead_zone, ControlParams};
 pub use decision::{DecisionCosts, DecisionProblem, Prediction};
-pub use errors::{FlockError, OutcomeDefect, ScenarioError, StreamError};
+pub use error::{FlockError, OutcomeDefect, ScenarioError, StreamError};
 pub use flight::{CostSums, CsvStepLog, Flight, StepRecord, StepSink};
 pub use flocking::{flocking_velocity, neighbour_set, FlockingParams};
 pub use metrics::{FlightMetrics, MetricsAccumulator, UavMetrics};

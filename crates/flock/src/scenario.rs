@@ -6,7 +6,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::control::ControlParams;
-use crate::errors::ScenarioError;
+use crate::error::ScenarioError;
 use crate::flocking::FlockingParams;
 use crate::limits::{
     MAX_ANGLE, MAX_COORDINATE, MAX_DURATION, MAX_FLIGHT_TIME, MAX_GAIN, MAX_LENGTH, MAX_SPEED,

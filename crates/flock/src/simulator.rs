@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::angles::wrap_angle;
 use crate::decision::DecisionProblem;
-use crate::errors::{FlockError, OutcomeDefect, StreamError};
+use crate::error::{FlockError, OutcomeDefect, StreamError};
 use crate::flight::{Flight, StepRecord, StepSink};
 use crate::limits::MAX_STORED_LOG_BYTES;
 use crate::metrics::{FlightMetrics, MetricsAccumulator, UavMetrics};

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::decision::DecisionProblem;
-use crate::errors::FlockError;
+use crate::error::FlockError;
 use crate::flight::Flight;
 use crate::model::UavState;
 use crate::scenario::Scenario;

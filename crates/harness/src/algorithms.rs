@@ -13,7 +13,7 @@ use loft_mpio::{BasicMpio, MpioParams};
 use loft_nsga2::{Nsga2, Nsga2Params};
 use serde::{Deserialize, Serialize};
 
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 
 /// An algorithm (or controller) of the comparisons.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
@@ -207,7 +207,7 @@ impl EqualBudget {
     /// [`HarnessError::Optimizer`] if parameters are rejected;
     /// [`HarnessError::InvalidOption`] for [`Algorithm::Constant`].
     pub fn optimizer(&self, algorithm: Algorithm) -> Result<(Box<dyn Optimizer>, Budget)> {
-        let fail = |e: crate::errors::BoxedError| HarnessError::Configuration {
+        let fail = |e: crate::error::BoxedError| HarnessError::Configuration {
             algorithm: algorithm.name().into(),
             source: e,
         };

@@ -20,7 +20,7 @@ use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
 use crate::algorithms::{Algorithm, EqualBudget};
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::limits::check_memory;
 use crate::output::OutputFolder;
 use crate::runner::{run_indexed, RunOptions};

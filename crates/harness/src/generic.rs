@@ -14,11 +14,21 @@ use loft_problems::BenchmarkProblem;
 use serde::{Deserialize, Serialize};
 
 use crate::algorithms::{Algorithm, EqualBudget};
-use crate::commands::benchmark_problem;
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::fronts::feasible_front;
 use crate::limits::{check_memory, matrix_bytes};
 use crate::runner::{run_indexed, RunOptions};
+
+/// Looks a benchmark problem up by name, as the CLI and the harness do.
+///
+/// # Errors
+/// [`HarnessError::UnknownProblem`] with the registry's reason.
+pub fn benchmark_problem(name: &str) -> Result<Box<dyn loft_problems::BenchmarkProblem>> {
+    loft_problems::by_name(name).map_err(|e| HarnessError::UnknownProblem {
+        name: name.into(),
+        reason: e.to_string(),
+    })
+}
 
 /// Configuration of a generic experiment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -6,7 +6,7 @@
 
 mod algorithms;
 pub mod commands;
-mod errors;
+mod error;
 pub mod flocking;
 mod fronts;
 pub mod generic;
@@ -21,7 +21,7 @@ pub mod snapshot;
 pub mod stats;
 
 pub use algorithms::{Algorithm, EqualBudget};
-pub use errors::{error_chain, BoxedError, HarnessError, Result, StatsError};
+pub use error::{error_chain, BoxedError, HarnessError, Result, StatsError};
 pub use fronts::feasible_front;
 pub use limits::available_memory;
 pub use output::{

@@ -10,7 +10,7 @@
 //! their job is to turn "allocation of 93.6 GB aborted the process an hour
 //! in" into a one-line error in the first millisecond, not to ration memory.
 
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 
 /// Bytes of memory available to this process: `MemAvailable` of
 /// `/proc/meminfo` on Linux, 8 GiB where that cannot be read. The variable

@@ -36,7 +36,7 @@ use std::sync::Mutex;
 
 use serde::{Deserialize, Serialize};
 
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 
 /// The manifest every finished output folder holds: its files and their sizes.
 pub const MANIFEST_FILE: &str = "loft-manifest.json";
@@ -87,7 +87,7 @@ pub struct OutputFolder {
     committed: bool,
 }
 
-fn io_error(path: &Path, error: impl Into<crate::errors::BoxedError>) -> HarnessError {
+fn io_error(path: &Path, error: impl Into<crate::error::BoxedError>) -> HarnessError {
     HarnessError::Output {
         path: path.display().to_string(),
         source: error.into(),
@@ -640,7 +640,7 @@ mod signals {
     use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
     use signal_hook::iterator::Signals;
 
-    use crate::errors::{HarnessError, Result};
+    use crate::error::{HarnessError, Result};
 
     pub(super) fn install() -> Result<()> {
         let mut signals =
@@ -668,7 +668,7 @@ mod signals {
 
 #[cfg(not(unix))]
 mod signals {
-    pub(super) fn install() -> crate::errors::Result<()> {
+    pub(super) fn install() -> crate::error::Result<()> {
         Ok(())
     }
 }

@@ -5,7 +5,7 @@ use loft_pareto::{
     crowding_distances, non_dominated_sort, CrowdingVariant, ObjectiveMatrix, SortAlgorithm,
 };
 
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::points_csv::PointSet;
 
 fn matrix(points: &PointSet) -> Result<ObjectiveMatrix<'_>> {

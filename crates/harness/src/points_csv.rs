@@ -17,7 +17,7 @@
 use std::io::Read;
 use std::path::Path;
 
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 
 /// A set of points read from CSV: `len()` rows of `objectives` values, row-major.
 #[derive(Debug, Clone, PartialEq)]

@@ -12,7 +12,7 @@ use std::sync::Mutex;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 
 /// How to run an experiment: threads and progress display.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -26,7 +26,7 @@ use loft_nsga2::{Nsga2, Nsga2Params};
 use serde::{Deserialize, Serialize};
 
 use crate::algorithms::{Algorithm, EqualBudget};
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::flocking::{checked_budget, flight_controller, fly_once, validate_scenario};
 use crate::fronts::feasible_front;
 use crate::limits::{check_memory, matrix_bytes};

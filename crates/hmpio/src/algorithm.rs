@@ -5,7 +5,7 @@ use loft_core::{
 };
 use loft_mpio::engine::{self, MpioState};
 
-use crate::errors::HmpioError;
+use crate::error::HmpioError;
 use crate::hyperparams::{ModifiedMpioParams, ValidModifiedMpioParams};
 
 /// The modified multi-objective pigeon-inspired optimization with

@@ -3,19 +3,8 @@
 use loft_mpio::{MpioParams, ValidMpioParams};
 use serde::{Deserialize, Serialize};
 
-use crate::errors::HmpioError;
-use crate::learning::HierarchicalLearning;
-
-/// The distribution of `rand` in the learning error term `e · rand` of Eq. 21 (\[A6\]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[non_exhaustive]
-pub enum LearningNoise {
-    /// `rand ~ U[0, 1]`, the paper's only definition of `rand` (default).
-    #[default]
-    Positive,
-    /// `rand ~ U[-1, 1]`: unbiased, but not what the paper says.
-    Symmetric,
-}
+use crate::error::HmpioError;
+use crate::learning::{HierarchicalLearning, LearningNoise};
 
 /// Parameters of the modified MPIO (seed §4, spec §3): the schedule and
 /// leader parameters shared with basic MPIO, plus the hierarchy.

@@ -4,7 +4,18 @@
 use loft_mpio::engine::{FollowerView, Hierarchy};
 use loft_mpio::UniformSource;
 
-use crate::hyperparams::LearningNoise;
+use serde::{Deserialize, Serialize};
+
+/// The distribution of `rand` in the learning error term `e · rand` of Eq. 21 (\[A6\]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[non_exhaustive]
+pub enum LearningNoise {
+    /// `rand ~ U[0, 1]`, the paper's only definition of `rand` (default).
+    #[default]
+    Positive,
+    /// `rand ~ U[-1, 1]`: unbiased, but not what the paper says.
+    Symmetric,
+}
 
 /// Number of general leaders `L = ceil(p1 · N)` among `population` pigeons
 /// (seed Step 4, \[A7\]), between 1 and `population`.

@@ -32,11 +32,11 @@
 #![forbid(unsafe_code)]
 
 mod algorithm;
-mod errors;
+mod error;
 mod hyperparams;
 mod learning;
 
 pub use algorithm::ModifiedMpio;
-pub use errors::HmpioError;
-pub use hyperparams::{LearningNoise, ModifiedMpioParams, ValidModifiedMpioParams};
-pub use learning::{draw_lesson, leader_count, HierarchicalLearning, Lesson};
+pub use error::HmpioError;
+pub use hyperparams::{ModifiedMpioParams, ValidModifiedMpioParams};
+pub use learning::{draw_lesson, leader_count, HierarchicalLearning, LearningNoise, Lesson};

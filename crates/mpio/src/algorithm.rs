@@ -5,7 +5,7 @@ use loft_core::{
 };
 
 use crate::engine::{self, AllLeaders, MpioState};
-use crate::errors::MpioError;
+use crate::error::MpioError;
 use crate::hyperparams::{MpioParams, ValidMpioParams};
 
 /// Basic multi-objective pigeon-inspired optimization (Qiu & Duan 2015, the

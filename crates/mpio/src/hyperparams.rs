@@ -3,7 +3,7 @@
 use loft_core::{Bounds, NonFinitePolicy};
 use serde::{Deserialize, Serialize};
 
-use crate::errors::MpioError;
+use crate::error::MpioError;
 use crate::operators::RandomDraws;
 
 /// How often the random global best `X_g` is drawn from the archive (\[A12\]).

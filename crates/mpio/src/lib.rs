@@ -45,7 +45,7 @@
 
 mod algorithm;
 pub mod engine;
-mod errors;
+mod error;
 mod hyperparams;
 pub mod operators;
 mod pio;
@@ -54,7 +54,7 @@ pub mod retention;
 mod uniform;
 
 pub use algorithm::BasicMpio;
-pub use errors::{MpioError, PioError};
+pub use error::{MpioError, PioError};
 pub use hyperparams::{GlobalBestDraw, MpioParams, ValidMpioParams, VelocityScaling};
 pub use operators::{
     advance_position, clamp_position, clamp_velocity, halve_ceiling, landmark_mean, landmark_move,

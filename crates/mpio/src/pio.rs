@@ -7,7 +7,7 @@ use loft_core::{
 };
 use rand::Rng;
 
-use crate::errors::PioError;
+use crate::error::PioError;
 use crate::operators::{halve_ceiling, landmark_move, update_velocity, weighted_center, Pull};
 use crate::pio_params::{PioParams, ValidPioParams};
 

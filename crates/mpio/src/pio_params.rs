@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::errors::PioError;
+use crate::error::PioError;
 use crate::operators::RandomDraws;
 
 /// How `landmark_iterations` (`Nc2_max`) is counted (\[A37\]).

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use crate::errors::Result;
+use crate::error::Result;
 use crate::generic::{prepare_generic, run_generic, GenericConfig};
 use crate::output::{default_folder, replaced_note, OutputFolder, Overwrite};
 use crate::report::write_generic_report;

@@ -6,7 +6,7 @@
 //! first front's rows unchanged (with the header, if any) for
 //! `nondominated`, one value for `hv` and `igd`.
 
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::point_tools::{crowding_per_point, first_front_rows, front_numbers};
 use crate::points_csv::read_points;
 

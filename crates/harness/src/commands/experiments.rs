@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use loft_flock::Scenario;
 
 use crate::algorithms::Algorithm;
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::flocking::{check_flocking, fly_once_into, FlockingConfig, FlockingResults};
 use crate::output::{default_folder, replaced_note, OutputFolder, Overwrite};
 use crate::report::{csv_number, statistic_value, CsvWriter};

@@ -1,8 +1,8 @@
 //! The indicator tools: `loft hv`, `loft igd`, and the benchmark-problem registry.
 
 use crate::commands::csv_tools::{format_value, lines, parse_number_list};
-use crate::errors::{HarnessError, Result};
-use crate::generic::true_front_bytes;
+use crate::error::{HarnessError, Result};
+use crate::generic::{benchmark_problem, true_front_bytes};
 use crate::limits::check_memory;
 use crate::points_csv::{read_points, PointSet};
 
@@ -28,17 +28,6 @@ fn indicator_error(indicator: &str, e: loft_indicators::IndicatorError) -> Harne
         indicator: indicator.into(),
         source: e.into(),
     }
-}
-
-/// Looks a benchmark problem up by name, as the CLI and the harness do.
-///
-/// # Errors
-/// [`HarnessError::UnknownProblem`] with the registry's reason.
-pub fn benchmark_problem(name: &str) -> Result<Box<dyn loft_problems::BenchmarkProblem>> {
-    loft_problems::by_name(name).map_err(|e| HarnessError::UnknownProblem {
-        name: name.into(),
-        reason: e.to_string(),
-    })
 }
 
 /// `loft hv FILE --ref R | --problem P [--monte-carlo SAMPLES --seed S]`:

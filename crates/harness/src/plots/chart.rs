@@ -9,7 +9,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::plots::style::FONT;
 
 /// One line (or point cloud) of a panel.

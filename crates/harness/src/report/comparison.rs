@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::errors::Result;
+use crate::error::Result;
 use crate::stats::{holm, mann_whitney_u, summarize, vargha_delaney_a12, EffectMagnitude, Summary};
 
 /// Which way a metric is better.

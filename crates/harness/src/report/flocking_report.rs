@@ -5,7 +5,7 @@
 use plotters::style::RGBColor;
 
 use crate::algorithms::Algorithm;
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::flocking::{FlightRun, FlockingResults};
 use crate::output::OutputFolder;
 use crate::plots::{

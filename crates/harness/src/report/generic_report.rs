@@ -4,7 +4,7 @@
 //! `indicators-<problem>.svg`).
 
 use crate::algorithms::Algorithm;
-use crate::errors::Result;
+use crate::error::Result;
 use crate::generic::{FrontIndicators, GenericResults, GenericRun};
 use crate::output::OutputFolder;
 use crate::plots::{algorithm_color, render, BoxGroup, BoxPanel, Figure, Panel, Series};

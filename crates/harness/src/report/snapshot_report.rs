@@ -3,7 +3,7 @@
 //! `indicators.svg`, and the reference flight's log.
 
 use crate::algorithms::Algorithm;
-use crate::errors::{HarnessError, Result};
+use crate::error::{HarnessError, Result};
 use crate::output::OutputFolder;
 use crate::plots::{algorithm_color, render, BoxGroup, BoxPanel, Figure, Panel, Series};
 use crate::report::comparison::{compare_metric, Better, Mark, MetricComparison};

@@ -11,7 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::errors::StatsError;
+use crate::error::StatsError;
 
 /// The `p`-quantile of sorted values by linear interpolation between order
 /// statistics: Hyndman & Fan (1996) definition 7, the default of R's

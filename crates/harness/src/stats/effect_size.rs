@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::errors::StatsError;
+use crate::error::StatsError;
 use crate::stats::descriptive::check_sample;
 
 /// `A12(x, y) = P(X > Y) + ½ P(X = Y)` over all pairs: 0.5 means no

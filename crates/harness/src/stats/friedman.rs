@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::errors::StatsError;
+use crate::error::StatsError;
 use crate::stats::ranks::mid_ranks;
 use crate::stats::special::chi_square_sf;
 

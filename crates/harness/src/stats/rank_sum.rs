@@ -16,7 +16,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::errors::StatsError;
+use crate::error::StatsError;
 use crate::stats::descriptive::check_sample;
 use crate::stats::ranks::mid_ranks;
 use crate::stats::special::normal_cdf;
