@@ -1,19 +1,19 @@
-//! `ParetoSorter::order_into` (or `ranking_into`, `sort_into`) on 1,000
+//! `ParetoSorter::order_into` (or `sort_into`) on 1,000
 //! different small two-objective populations, for instruction counts
 //! (`valgrind --tool=callgrind`, then `callgrind_annotate --inclusive=yes`
-//! and the `order_into` / `ranking_into` / `sort_into` line divided by the
+//! and the `order_into` / `sort_into` line divided by the
 //! number of calls) and wall-clock time per call (printed; inputs change from
 //! call to call, so unlike a criterion loop over a few inputs the branch
 //! predictor cannot learn them: with `populations` = 16, as in the criterion
 //! group `pareto/order-small-2d` of `benches/pareto.rs`, it largely does).
 //!
-//! `cargo run --release -p loft-pareto --example order_calls -- <order|ranking|sort> <uniform|convex> <points> [repetitions] [populations]`
+//! `cargo run --release -p loft-pareto --example order_calls -- <order|sort> <uniform|convex> <points> [repetitions] [populations]`
 //!
 //! *uniform*: points uniform in `[0, 1]^2`; *convex*: points near the convex
 //! front `f2 = 1 - sqrt(f1)` (each objective shifted by up to 0.05), a
 //! converging population with few, large fronts. Population `i` uses seed `i`.
 
-use loft_pareto::{Fronts, ObjectiveMatrix, ParetoOrder, ParetoRanking, ParetoSorter};
+use loft_pareto::{Fronts, ObjectiveMatrix, ParetoOrder, ParetoSorter};
 use rand::Rng;
 
 fn population(kind: &str, n: usize, seed: u64) -> Vec<f64> {
@@ -35,8 +35,8 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let mode = args.next().unwrap_or_else(|| "order".into());
     assert!(
-        ["order", "ranking", "sort"].contains(&mode.as_str()),
-        "unknown mode {mode}: order, ranking or sort"
+        ["order", "sort"].contains(&mode.as_str()),
+        "unknown mode {mode}: order or sort"
     );
     let kind = args.next().unwrap_or_else(|| "uniform".into());
     let n: usize = args
@@ -48,7 +48,6 @@ fn main() {
     let mut sorter = ParetoSorter::new();
     let mut order = ParetoOrder::default();
     let mut fronts = Fronts::default();
-    let mut ranking = ParetoRanking::default();
     // A checksum of the results, so that nothing is optimised away and two
     // builds can be compared.
     let mut checksum = 0usize;
@@ -59,11 +58,6 @@ fn main() {
             if mode == "sort" {
                 sorter.sort_into(view, None, &mut fronts).expect("valid");
                 checksum = checksum.wrapping_mul(31).wrapping_add(fronts.len());
-            } else if mode == "ranking" {
-                sorter
-                    .ranking_into(view, None, &mut ranking)
-                    .expect("valid");
-                checksum = checksum.wrapping_mul(31).wrapping_add(ranking.order[0]);
             } else {
                 sorter.order_into(view, None, &mut order).expect("valid");
                 checksum = checksum.wrapping_mul(31).wrapping_add(order.order[0]);

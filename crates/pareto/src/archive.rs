@@ -4,7 +4,7 @@ use crate::crowding::{CrowdingVariant, CrowdingWorkspace};
 use crate::dominance::{compare_rows, Dominance};
 use crate::error::ParetoError;
 use crate::front_index::{Evicted, FrontIndex, Placement};
-use crate::matrix::ObjectiveMatrix;
+use crate::matrix::{check_violations, remove_rows, ObjectiveMatrix};
 
 /// What happened to a candidate offered to an [`Archive`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -522,7 +522,7 @@ impl Archive {
             });
         }
         if let Some(cv) = violations {
-            crate::matrix::check_violations(cv, n)?;
+            check_violations(cv, n)?;
         }
         let mut added = 0;
         for i in 0..n {
@@ -648,20 +648,4 @@ impl std::fmt::Debug for Archive {
             .field("violations", &self.violations)
             .finish()
     }
-}
-
-/// Removes the rows `removed` (ascending, distinct, below `len`) from the
-/// `len` rows of `width` values each in the row-major `rows`, keeping the
-/// order of the others: one `copy_within` per run of kept rows.
-pub(crate) fn remove_rows<T: Copy>(rows: &mut Vec<T>, width: usize, len: usize, removed: &[usize]) {
-    let Some(&first) = removed.first() else {
-        return;
-    };
-    let mut kept = first;
-    for (k, &gap) in removed.iter().enumerate() {
-        let run_end = removed.get(k + 1).copied().unwrap_or(len);
-        rows.copy_within((gap + 1) * width..run_end * width, kept * width);
-        kept += run_end - gap - 1;
-    }
-    rows.truncate(kept * width);
 }

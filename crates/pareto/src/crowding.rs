@@ -3,12 +3,12 @@
 use crate::error::ParetoError;
 use crate::fronts::Fronts;
 use crate::keys::{insertion_sort, key, sort_pairs, value, SortBuffers};
+use crate::matrix::ObjectiveMatrix;
 
 /// Up to this many points a front's objectives are sorted by insertion sort
 /// (each objective after the first starting from the previous one's order,
 /// reversed), above by [`sort_pairs`].
 const SMALL_FRONT: usize = 64;
-use crate::matrix::ObjectiveMatrix;
 
 /// Which crowding-distance definition to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -24,109 +24,6 @@ pub enum CrowdingVariant {
     /// gets `+∞`, points already at `+∞` are skipped, zero range adds 0, and
     /// the finite distances are divided by the number of objectives.
     DebC,
-}
-
-/// Crowding distance of the points `front` (indices into `objectives`),
-/// returned in the order of `front`.
-///
-/// Duplicated points: each objective is sorted by value with ties broken by
-/// point index, so of several identical points one may be an extreme (`+∞`)
-/// while the others get the (possibly zero) gap to their neighbours. The
-/// result is deterministic and the same for any order of `front`. `-0.0` and
-/// `0.0` are the same value (ties by index, as in dominance). A range wider
-/// than `f64::MAX` (values of opposite signs near `±f64::MAX`) is measured in
-/// halves, so every distance is `+∞` or a finite number `>= 0`, never NaN.
-///
-/// Cost: one sort per objective (radix sort on order-preserving integer keys
-/// above 512 points), O(M L) otherwise. Inner loops should reuse buffers with
-/// [`ParetoSorter::front_crowding_into`](crate::ParetoSorter::front_crowding_into).
-///
-/// ```
-/// use loft_pareto::{crowding_distance, CrowdingVariant, ObjectiveMatrix, ParetoError};
-/// let data = [0.0, 1.0,  0.2, 0.7,  0.5, 0.4,  0.6, 0.35,  1.0, 0.0];
-/// let m = ObjectiveMatrix::new(&data, 2)?;
-/// let d = crowding_distance(m, &[0, 1, 2, 3, 4], CrowdingVariant::Paper)?;
-/// assert!(d[0].is_infinite() && d[4].is_infinite());
-/// assert!((d[1] - 1.1).abs() < 1e-12 && (d[2] - 0.75).abs() < 1e-12 && (d[3] - 0.9).abs() < 1e-12);
-/// // Point 5 does not exist: an error naming the index and the number of points.
-/// assert_eq!(
-///     crowding_distance(m, &[0, 5], CrowdingVariant::Paper),
-///     Err(ParetoError::IndexOutOfRange { what: "point", index: 5, len: 5 })
-/// );
-/// # Ok::<(), loft_pareto::ParetoError>(())
-/// ```
-///
-/// # Errors
-/// [`ParetoError::IndexOutOfRange`] if an index of `front` is not below
-/// `objectives.len()` (the largest such index is named).
-pub fn crowding_distance(
-    objectives: ObjectiveMatrix<'_>,
-    front: &[usize],
-    variant: CrowdingVariant,
-) -> Result<Vec<f64>, ParetoError> {
-    check_points(front, objectives.len())?;
-    let mut distance = vec![0.0; front.len()];
-    CrowdingWorkspace::default().front_into(objectives, front, variant, &mut distance);
-    Ok(distance)
-}
-
-/// Crowding distance of every point, computed front by front; `fronts` must
-/// come from sorting the same points (as [`try_crowding_distances`], which
-/// returns an error instead of panicking).
-///
-/// ```
-/// use loft_pareto::{crowding_distances, non_dominated_sort, CrowdingVariant, ObjectiveMatrix, SortAlgorithm};
-/// let data = [0.0, 1.0,  0.5, 0.5,  1.0, 0.0,  1.0, 1.0];
-/// let view = ObjectiveMatrix::new(&data, 2)?;
-/// let fronts = non_dominated_sort(view, SortAlgorithm::Auto);
-/// let d = crowding_distances(view, &fronts, CrowdingVariant::Paper);
-/// assert_eq!(d[1], 2.0); // (1 - 0) / 1 in each objective
-/// assert!(d[0].is_infinite() && d[2].is_infinite() && d[3].is_infinite());
-/// # Ok::<(), loft_pareto::ParetoError>(())
-/// ```
-///
-/// # Panics
-/// If `fronts` does not partition exactly the points of `objectives`
-/// (`fronts.points() != objectives.len()`), with the message of
-/// [`ParetoError::LengthMismatch`]. Use [`try_crowding_distances`] for
-/// fronts of unknown origin.
-pub fn crowding_distances(
-    objectives: ObjectiveMatrix<'_>,
-    fronts: &Fronts,
-    variant: CrowdingVariant,
-) -> Vec<f64> {
-    match try_crowding_distances(objectives, fronts, variant) {
-        Ok(all) => all,
-        Err(e) => panic!("crowding_distances: {e}"),
-    }
-}
-
-/// [`crowding_distances`] returning an error for fronts of another point set.
-///
-/// ```
-/// use loft_pareto::{try_crowding_distances, CrowdingVariant, Fronts, ObjectiveMatrix, ParetoError};
-/// let data = [0.0, 1.0,  1.0, 0.0];
-/// let view = ObjectiveMatrix::new(&data, 2)?;
-/// let three_points = Fronts::from_ranks(vec![0, 0, 1])?;
-/// assert_eq!(
-///     try_crowding_distances(view, &three_points, CrowdingVariant::Paper),
-///     Err(ParetoError::LengthMismatch { what: "fronts (points)", got: 3, expected: 2 })
-/// );
-/// # Ok::<(), loft_pareto::ParetoError>(())
-/// ```
-///
-/// # Errors
-/// [`ParetoError::LengthMismatch`] (`"fronts (points)"`) if
-/// `fronts.points() != objectives.len()`.
-pub fn try_crowding_distances(
-    objectives: ObjectiveMatrix<'_>,
-    fronts: &Fronts,
-    variant: CrowdingVariant,
-) -> Result<Vec<f64>, ParetoError> {
-    check_fronts(fronts, objectives.len())?;
-    let mut all = Vec::new();
-    CrowdingWorkspace::default().all_into(objectives, fronts, variant, &mut all);
-    Ok(all)
 }
 
 /// Checks that every index of `points` is below `len`.

@@ -2,6 +2,8 @@
 
 use thiserror::Error;
 
+use crate::algorithm::SortAlgorithm;
+
 /// Bad input to a Pareto routine.
 #[derive(Error, Debug, Clone, PartialEq)]
 #[non_exhaustive]
@@ -48,7 +50,7 @@ pub enum ParetoError {
     #[error("{algorithm:?} sorts at most {max} objectives, got {objectives}")]
     UnsupportedObjectives {
         /// The algorithm requested.
-        algorithm: crate::SortAlgorithm,
+        algorithm: SortAlgorithm,
         /// Objectives of the input.
         objectives: usize,
         /// The most the algorithm handles.

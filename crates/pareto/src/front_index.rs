@@ -10,7 +10,7 @@
 //! if any member weakly dominates it, the one with the largest `f1 <= c1` does,
 //! and the members it dominates are one contiguous run from that place on.
 
-use crate::archive::remove_rows;
+use crate::matrix::remove_rows;
 
 /// One member in the staircase: its objectives and its insertion number.
 #[derive(Debug, Clone, Copy)]

@@ -82,50 +82,6 @@ impl Fronts {
         }
     }
 
-    /// Sets the ranks and front lists of `points` points (at most 64) from
-    /// one bit set per front, `members[k]` holding bit `i` iff point `i` is
-    /// in front `k` (the sets partition `0..points`), and `sizes[k]` its
-    /// number of points: each front lists its set bits, lowest first, which
-    /// is cheaper than scanning ranks.
-    pub(crate) fn set_from_members(&mut self, points: usize, members: &[u64], sizes: &[u8]) {
-        debug_assert!(points <= 64 && members.len() == sizes.len());
-        debug_assert!(members
-            .iter()
-            .zip(sizes)
-            .all(|(m, &s)| m.count_ones() == u32::from(s)));
-        debug_assert_eq!(
-            members.iter().fold(0u64, |all, &m| {
-                debug_assert_eq!(all & m, 0, "fronts overlap");
-                all | m
-            }),
-            if points == 0 {
-                0
-            } else {
-                u64::MAX >> (64 - points)
-            }
-        );
-        self.empty_fronts(members.len());
-        // Ranks in a fixed buffer first (no bounds check per point), then
-        // copied in one pass.
-        let mut rank = [0u8; 64];
-        for (k, ((front, &bits), &size)) in
-            self.fronts.iter_mut().zip(members).zip(sizes).enumerate()
-        {
-            let mut bits = bits;
-            // An iterator of known length (a mapped range), so `extend`
-            // reserves once and writes without a capacity check per point.
-            front.extend((0..size).map(|_| {
-                let i = bits.trailing_zeros() as usize & 63;
-                bits &= bits.wrapping_sub(1);
-                rank[i] = k as u8;
-                i
-            }));
-        }
-        self.rank.clear();
-        self.rank
-            .extend(rank[..points].iter().map(|&k| usize::from(k)));
-    }
-
     /// Makes `count` empty front lists, reusing the vectors of the last sort.
     fn empty_fronts(&mut self, count: usize) {
         while self.fronts.len() > count {

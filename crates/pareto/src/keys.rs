@@ -35,18 +35,27 @@ pub(crate) const RADIX_THRESHOLD: usize = 512;
 /// fronts of an optimizer's population are mostly this small).
 const INSERTION_THRESHOLD: usize = 16;
 
-/// Insertion sort by tuple order, for a handful of pairs.
+/// Insertion sort of `items` so that no item is `after` a later one
+/// (stable). The sort of choice for the few dozen items of a population or
+/// a front, where it beats the standard library's sort, and for inputs that
+/// are nearly sorted already.
 #[inline]
-pub(crate) fn insertion_sort(pairs: &mut [(u64, usize)]) {
-    for i in 1..pairs.len() {
-        let item = pairs[i];
+pub(crate) fn insertion_sort_by<T: Copy>(items: &mut [T], after: impl Fn(&T, &T) -> bool) {
+    for i in 1..items.len() {
+        let item = items[i];
         let mut j = i;
-        while j > 0 && pairs[j - 1] > item {
-            pairs[j] = pairs[j - 1];
+        while j > 0 && after(&items[j - 1], &item) {
+            items[j] = items[j - 1];
             j -= 1;
         }
-        pairs[j] = item;
+        items[j] = item;
     }
+}
+
+/// [`insertion_sort_by`] in tuple order.
+#[inline]
+pub(crate) fn insertion_sort(pairs: &mut [(u64, usize)]) {
+    insertion_sort_by(pairs, |a, b| a > b);
 }
 
 const DIGIT_BITS: u32 = 11;
@@ -171,6 +180,8 @@ pub(crate) fn lexicographic_order(
     if m == 1 {
         return;
     }
+    // Rows that tie on the first key: by their other keys, then by row.
+    let tail = |r: usize| &keys[r * m + 1..(r + 1) * m];
     let mut start = 0;
     while start < n {
         let first = keys[order[start] * m];
@@ -178,15 +189,21 @@ pub(crate) fn lexicographic_order(
         while end < n && keys[order[end] * m] == first {
             end += 1;
         }
-        if end - start > 1 {
-            order[start..end].sort_unstable_by(|&a, &b| {
-                keys[a * m + 1..(a + 1) * m]
-                    .cmp(&keys[b * m + 1..(b + 1) * m])
-                    .then(a.cmp(&b))
-            });
+        let run = &mut order[start..end];
+        if run.len() <= INSERTION_THRESHOLD {
+            // Runs of ties are short on most inputs.
+            insertion_sort_by(run, |&a, &b| (tail(a), a) > (tail(b), b));
+        } else {
+            run.sort_unstable_by(|&a, &b| tail(a).cmp(tail(b)).then(a.cmp(&b)));
         }
         start = end;
     }
+}
+
+/// Whether two rows of keys are identical (a plain loop: rows are short).
+#[inline]
+pub(crate) fn rows_equal(a: &[u64], b: &[u64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x == y)
 }
 
 #[cfg(test)]

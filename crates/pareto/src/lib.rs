@@ -30,9 +30,9 @@
 //!
 //! ## In an optimizer's inner loop
 //! A [`ParetoSorter`] keeps its buffers between calls; `sort_into`,
-//! `crowding_into`, `order_into` and `ranking_into` refill caller-owned
-//! [`Fronts`], `Vec<f64>`, [`ParetoOrder`] and [`ParetoRanking`] (the order,
-//! ranks and first front only) without allocating once the buffers have grown:
+//! `crowding_into` and `order_into` refill caller-owned [`Fronts`],
+//! `Vec<f64>` and [`ParetoOrder`] without allocating once the buffers have
+//! grown:
 //!
 //! ```
 //! use loft_pareto::{ObjectiveMatrix, ParetoOrder, ParetoSorter};
@@ -98,29 +98,30 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+mod algorithm;
 mod archive;
 mod crowding;
 mod dominance;
 mod error;
 mod front_index;
 mod fronts;
+mod functions;
 mod keys;
 mod matrix;
 mod order;
-mod small_order;
 mod sort;
 mod sorter;
 
+pub use algorithm::SortAlgorithm;
 pub use archive::{Archive, Insertion};
-pub use crowding::{
-    crowding_distance, crowding_distances, try_crowding_distances, CrowdingVariant,
-};
+pub use crowding::CrowdingVariant;
 pub use dominance::{compare, constrained_compare, constrained_dominates, dominates, Dominance};
 pub use error::ParetoError;
 pub use fronts::Fronts;
-pub use matrix::ObjectiveMatrix;
-pub use order::{pareto_order, ParetoOrder, ParetoRanking};
-pub use sort::{
-    constrained_non_dominated_sort, non_dominated_sort, try_non_dominated_sort, SortAlgorithm,
+pub use functions::{
+    constrained_non_dominated_sort, crowding_distance, crowding_distances, non_dominated_sort,
+    pareto_order, try_crowding_distances, try_non_dominated_sort,
 };
+pub use matrix::ObjectiveMatrix;
+pub use order::ParetoOrder;
 pub use sorter::ParetoSorter;

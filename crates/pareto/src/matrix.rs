@@ -173,6 +173,22 @@ pub(crate) fn check_violations(violations: &[f64], points: usize) -> Result<(), 
     Ok(())
 }
 
+/// Removes the rows `removed` (ascending, distinct, below `len`) from the
+/// `len` rows of `width` values each in the row-major `rows`, keeping the
+/// order of the others: one `copy_within` per run of kept rows.
+pub(crate) fn remove_rows<T: Copy>(rows: &mut Vec<T>, width: usize, len: usize, removed: &[usize]) {
+    let Some(&first) = removed.first() else {
+        return;
+    };
+    let mut kept = first;
+    for (k, &gap) in removed.iter().enumerate() {
+        let run_end = removed.get(k + 1).copied().unwrap_or(len);
+        rows.copy_within((gap + 1) * width..run_end * width, kept * width);
+        kept += run_end - gap - 1;
+    }
+    rows.truncate(kept * width);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,16 +1,17 @@
 //! A reusable workspace for sorting, crowding and ordering in optimizers' inner loops.
 
+use crate::algorithm::SortAlgorithm;
 use crate::crowding::{check_fronts, check_points, CrowdingVariant, CrowdingWorkspace};
 use crate::error::ParetoError;
 use crate::fronts::Fronts;
-use crate::keys::{insertion_sort, key, lexicographic_order, sort_pairs, SortBuffers};
+use crate::keys::{
+    insertion_sort_by, key, lexicographic_order, rows_equal, sort_pairs, SortBuffers,
+};
 use crate::matrix::{check_violations, ObjectiveMatrix};
-use crate::order::{ParetoOrder, ParetoRanking};
-use crate::small_order::SmallOrder;
+use crate::order::ParetoOrder;
 use crate::sort::ndt::NdtWorkspace;
-use crate::sort::small2d::{Small2d, SMALL_2D_MAX};
 use crate::sort::sweep3d::Staircase;
-use crate::sort::{deb, ens, ndt, sweep2d, sweep3d, SortAlgorithm};
+use crate::sort::{deb, ens, ndt, sweep2d, sweep3d};
 
 /// Non-dominated sorting, crowding distance and the Pareto sorting scheme
 /// with buffers kept between calls. Buffers only grow, so once they have
@@ -51,40 +52,37 @@ use crate::sort::{deb, ens, ndt, sweep2d, sweep3d, SortAlgorithm};
 #[derive(Debug, Clone, Default)]
 pub struct ParetoSorter {
     algorithm: SortAlgorithm,
-    /// Point index of each row of `keys` (the rows being sorted: all points, or the feasible ones).
-    subset: Vec<usize>,
-    /// Integer keys of the rows being sorted, row-major.
+    /// The rows sorted by dominance are all the points or, with violations,
+    /// the feasible ones: then `feasible[r]` is the point of row `r`.
+    feasible: Vec<usize>,
+    /// Whether the rows are the feasible points (`feasible` is in use).
+    constrained: bool,
+    /// Integer keys of the rows, row-major.
     keys: Vec<u64>,
-    /// Lexicographic order of the rows of `keys`.
-    order: Vec<usize>,
-    /// The distinct rows of `keys` in lexicographic order.
+    /// Lexicographic order of the rows (after a sort by a fast algorithm).
+    lexicographic: Vec<usize>,
+    /// Front of each row.
+    row_front: Vec<usize>,
+    /// The distinct rows of `keys` in lexicographic order (for ENS).
     distinct_rows: Vec<u64>,
     /// For each row of `keys`, its distinct row.
     distinct_of: Vec<usize>,
     /// Front of each distinct row.
-    distinct_rank: Vec<usize>,
-    /// Front of each row (when the rows are the feasible subset).
-    row_rank: Vec<usize>,
+    distinct_front: Vec<usize>,
     buffers: SortBuffers,
     sweep2d_last: Vec<u64>,
-    /// [`SortAlgorithm::SmallSweep2d`]'s points and results.
-    small: Small2d,
-    /// The fused ordering of small two-objective inputs.
-    small_order: SmallOrder,
     staircases: Vec<Staircase>,
     ens_fronts: Vec<Vec<u64>>,
     ndt: NdtWorkspace,
     /// `(violation key, point)` of the infeasible points.
     infeasible: Vec<(u64, usize)>,
     crowding: CrowdingWorkspace,
-    /// `(descending crowding key, point)` pairs of one front, for `order_into`.
-    order_pairs: Vec<(u64, usize)>,
-    /// One infeasible front's distances, for the fused ordering.
+    /// `order_into`: the rows grouped by front, each front in lexicographic order.
+    rows_by_front: Vec<usize>,
+    /// `order_into`: where each front starts in `rows_by_front`, and its end.
+    front_starts: Vec<usize>,
+    /// `order_into`: one front's distances, in the order of its point list.
     front_distance: Vec<f64>,
-    /// One infeasible front's points, for [`Self::ranking_into`].
-    front_points: Vec<usize>,
-    /// [`Self::ranking_into`]'s full order, where it has no lean path.
-    full_order: ParetoOrder,
 }
 
 impl ParetoSorter {
@@ -121,125 +119,120 @@ impl ParetoSorter {
         violations: Option<&[f64]>,
         out: &mut Fronts,
     ) -> Result<(), ParetoError> {
-        let n = objectives.len();
-        let m = objectives.objectives();
-        self.algorithm.check(m)?;
-        if let Some(cv) = violations {
-            check_violations(cv, n)?;
-        }
-        let algorithm = self.algorithm.resolve(m, n);
-        if algorithm == SortAlgorithm::DebFast {
-            let count = deb::deb_fast_sort(objectives, violations, out.rank_buffer());
-            out.rebuild_fronts(count);
-            return Ok(());
-        }
-        // `resolve` over all `n` points: `Auto` picks the small sweep for up
-        // to `SMALL_2D_MAX` points of at most two objectives. Asked for more
-        // points, the small sweep is the general path's `Sweep2d` (the
-        // same fronts, without the small sweep's O(N²) worst case).
-        if algorithm == SortAlgorithm::SmallSweep2d && n <= SMALL_2D_MAX {
-            self.sort_small_2d(objectives, violations, out);
-            return Ok(());
-        }
-        // The rows to sort by dominance: all points, or the feasible ones.
-        self.subset.clear();
-        self.infeasible.clear();
-        self.keys.clear();
-        match violations {
-            None => self
-                .keys
-                .extend(objectives.as_slice().iter().map(|&v| key(v))),
-            Some(cv) => {
-                for (i, &v) in cv.iter().enumerate() {
-                    if v == 0.0 {
-                        self.subset.push(i);
-                        self.keys.extend(objectives.row(i).iter().map(|&v| key(v)));
-                    } else {
-                        self.infeasible.push((key(v), i));
-                    }
-                }
-            }
-        }
-        let rows = self.keys.len() / m;
-        let algorithm = self.algorithm.resolve(m, rows);
-        let rank = out.rank_buffer();
-        let feasible_fronts = if violations.is_none() {
-            // Rows are the points: rank them in place.
-            self.rank_rows(m, algorithm, rank)
-        } else {
-            let mut row_rank = std::mem::take(&mut self.row_rank);
-            let fronts = self.rank_rows(m, algorithm, &mut row_rank);
-            rank.clear();
-            rank.resize(n, 0);
-            for (&i, &r) in self.subset.iter().zip(&row_rank) {
-                rank[i] = r;
-            }
-            self.row_rank = row_rank;
-            fronts
-        };
-        let count = rank_infeasible(
-            &mut self.infeasible,
-            &mut self.buffers,
-            feasible_fronts,
-            |k, i| rank[i] = k,
-        );
-        out.rebuild_fronts(count);
-        debug_assert!(out.fronts().iter().all(|f| !f.is_empty()));
-        Ok(())
+        self.sort_fronts(objectives, violations, out).map(|_| ())
     }
 
-    /// [`SortAlgorithm::SmallSweep2d`] (`m <= 2`; violations checked by the
-    /// caller): the feasible points go straight to the small sweep, which
-    /// writes the fronts into `out`. Returns the number of feasible fronts.
-    fn sort_small_2d(
+    /// [`Self::sort_into`], returning the number of feasible fronts (all of
+    /// them without violations) and whether the rows were ranked in
+    /// lexicographic order (`self.lexicographic`, `self.row_front`), which
+    /// every algorithm but Deb's does.
+    fn sort_fronts(
         &mut self,
         objectives: ObjectiveMatrix<'_>,
         violations: Option<&[f64]>,
         out: &mut Fronts,
-    ) -> usize {
+    ) -> Result<(usize, bool), ParetoError> {
+        let n = objectives.len();
+        let m = objectives.objectives();
+        if let Some(max) = self.algorithm.max_objectives().filter(|&max| m > max) {
+            return Err(ParetoError::UnsupportedObjectives {
+                algorithm: self.algorithm,
+                objectives: m,
+                max,
+            });
+        }
+        if let Some(cv) = violations {
+            check_violations(cv, n)?;
+        }
+        if self.algorithm == SortAlgorithm::DebFast {
+            let count = deb::deb_fast_sort(objectives, violations, out.rank_buffer());
+            out.rebuild_fronts(count);
+            return Ok((count, false));
+        }
+        // The rows to sort by dominance: all points, or the feasible ones.
+        self.constrained = violations.is_some();
+        self.feasible.clear();
         self.infeasible.clear();
-        let feasible_fronts = self
-            .small
-            .rank::<true>(objectives, violations, &mut self.infeasible);
-        let b = self.small.buffers();
+        if let Some(cv) = violations {
+            for (i, &v) in cv.iter().enumerate() {
+                if v == 0.0 {
+                    self.feasible.push(i);
+                } else {
+                    self.infeasible.push((key(v), i));
+                }
+            }
+        }
+        let rows = if self.constrained {
+            self.feasible.len()
+        } else {
+            n
+        };
+        let feasible_fronts = if self.algorithm == SortAlgorithm::Auto
+            && m == 2
+            && rows <= sweep2d::SMALL
+        {
+            self.row_front.clear();
+            self.row_front.resize(rows, 0);
+            let (data, order, rank) = (
+                objectives.as_slice(),
+                &mut self.lexicographic,
+                &mut self.row_front,
+            );
+            if self.constrained {
+                sweep2d::rank_small(data, self.feasible.iter().copied(), order, rank)
+            } else {
+                sweep2d::rank_small(data, 0..n, order, rank)
+            }
+        } else {
+            self.keys.clear();
+            if self.constrained {
+                for &i in &self.feasible {
+                    self.keys.extend(objectives.row(i).iter().map(|&v| key(v)));
+                }
+            } else {
+                self.keys
+                    .extend(objectives.as_slice().iter().map(|&v| key(v)));
+            }
+            self.rank_rows(m)
+        };
+        let rank = out.rank_buffer();
+        rank.clear();
+        rank.resize(n, 0);
+        for (r, &front) in self.row_front.iter().enumerate() {
+            rank[self.point(r)] = front;
+        }
+        // Infeasible points after the feasible fronts: one front per
+        // distinct violation, ascending.
         let mut count = feasible_fronts;
         if !self.infeasible.is_empty() {
-            // At most one infeasible front per infeasible point.
-            let spare = feasible_fronts..feasible_fronts + self.infeasible.len();
-            b.members[spare.clone()].fill(0);
-            b.sizes[spare].fill(0);
-            count = rank_infeasible(
-                &mut self.infeasible,
-                &mut self.buffers,
-                feasible_fronts,
-                |k, i| {
-                    b.members[k] |= 1 << i;
-                    b.sizes[k] += 1;
-                },
-            );
+            sort_pairs(&mut self.infeasible, &mut self.buffers.radix);
+            let mut previous = None;
+            for &(v, i) in &self.infeasible {
+                if previous != Some(v) {
+                    previous = Some(v);
+                    count += 1;
+                }
+                rank[i] = count - 1;
+            }
         }
-        out.set_from_members(objectives.len(), &b.members[..count], &b.sizes[..count]);
-        debug_assert!(out.fronts().iter().all(|f| !f.is_empty()));
-        feasible_fronts
+        out.rebuild_fronts(count);
+        Ok((feasible_fronts, true))
     }
 
-    /// [`Self::sort_into`] returning a new [`Fronts`].
-    ///
-    /// # Errors
-    /// As [`Self::sort_into`].
-    pub fn sort(
-        &mut self,
-        objectives: ObjectiveMatrix<'_>,
-        violations: Option<&[f64]>,
-    ) -> Result<Fronts, ParetoError> {
-        let mut fronts = Fronts::default();
-        self.sort_into(objectives, violations, &mut fronts)?;
-        Ok(fronts)
+    /// The point of row `r` of the last sort.
+    #[inline]
+    fn point(&self, r: usize) -> usize {
+        if self.constrained {
+            self.feasible[r]
+        } else {
+            r
+        }
     }
 
-    /// Crowding distance of every point of `objectives`, front by front
-    /// (`fronts` from sorting the same points), into `out` (resized to the
-    /// number of points). As [`try_crowding_distances`](crate::try_crowding_distances).
+    /// Crowding distance of every point within its front of `fronts`
+    /// (which must be the fronts of `objectives`: same number of points),
+    /// into `out` (resized to the number of points). As
+    /// [`try_crowding_distances`](crate::try_crowding_distances).
     ///
     /// # Errors
     /// [`ParetoError::LengthMismatch`] if `fronts` has another number of
@@ -256,9 +249,9 @@ impl ParetoSorter {
         Ok(())
     }
 
-    /// Crowding distance of the points `front` (indices into `objectives`),
-    /// in the order of `front`, into `out` (resized to `front.len()`).
-    /// As [`crowding_distance`](crate::crowding_distance).
+    /// Crowding distance of the points `front` into `out` (resized to
+    /// `front.len()`), in the order of `front`. As
+    /// [`crowding_distance`](crate::crowding_distance).
     ///
     /// # Errors
     /// [`ParetoError::IndexOutOfRange`] if an index of `front` is not below
@@ -281,11 +274,7 @@ impl ParetoSorter {
     /// fronts (constrained if `violations` is given), paper crowding distance
     /// within each front, the total order (front ascending, crowding
     /// descending, index ascending) and the 1-based rank of every point.
-    /// As [`pareto_order`](crate::pareto_order). For two objectives and at
-    /// most 64 points (the optimizers' populations, with
-    /// [`SortAlgorithm::Auto`] or [`SortAlgorithm::SmallSweep2d`]) one fused
-    /// pass computes all of it from the small sweep's sorted points, with
-    /// the same results bit for bit.
+    /// As [`pareto_order`](crate::pareto_order).
     ///
     /// # Errors
     /// As [`Self::sort_into`].
@@ -295,271 +284,110 @@ impl ParetoSorter {
         violations: Option<&[f64]>,
         out: &mut ParetoOrder,
     ) -> Result<(), ParetoError> {
-        if self.takes_fused_small_path(objectives, violations)? {
-            self.order_small_2d(objectives, violations, out);
-            return Ok(());
+        let (feasible_fronts, in_order) =
+            self.sort_fronts(objectives, violations, &mut out.fronts)?;
+        let n = objectives.len();
+        // Two objectives: the crowding of a feasible front comes from its
+        // points in the sort's lexicographic order (see `crowding_2d`).
+        let two_objectives = in_order && objectives.objectives() == 2;
+        if two_objectives {
+            self.group_rows_by_front(feasible_fronts);
         }
-        self.sort_into(objectives, violations, &mut out.fronts)?;
-        self.crowding.all_into(
-            objectives,
-            &out.fronts,
-            CrowdingVariant::Paper,
-            &mut out.crowding,
-        );
-        self.order_fronts(out);
+        out.crowding.clear();
+        out.crowding.resize(n, 0.0);
+        out.order.clear();
+        for (k, front) in out.fronts.fronts().iter().enumerate() {
+            let fast = two_objectives && k < feasible_fronts && {
+                let rows = &self.rows_by_front[self.front_starts[k]..self.front_starts[k + 1]];
+                crowding_2d(
+                    objectives.as_slice(),
+                    rows,
+                    |r| self.point(r),
+                    &mut out.crowding,
+                )
+            };
+            if !fast {
+                let distance = &mut self.front_distance;
+                distance.clear();
+                distance.resize(front.len(), 0.0);
+                self.crowding
+                    .front_into(objectives, front, CrowdingVariant::Paper, distance);
+                for (&i, &d) in front.iter().zip(distance.iter()) {
+                    out.crowding[i] = d;
+                }
+            }
+            // Crowding descending, then index ascending (crowding is never
+            // NaN, so this is a total order).
+            let start = out.order.len();
+            out.order.extend_from_slice(front);
+            let (segment, crowding) = (&mut out.order[start..], &out.crowding);
+            if segment.len() <= 64 {
+                insertion_sort_by(segment, |&a, &b| {
+                    crowding[a] < crowding[b] || (crowding[a] == crowding[b] && a > b)
+                });
+            } else {
+                segment.sort_unstable_by(|&a, &b| crowding[b].total_cmp(&crowding[a]).then(a.cmp(&b)));
+            }
+        }
         out.rank.clear();
-        out.rank.resize(out.order.len(), 0);
+        out.rank.resize(n, 0);
         for (position, &i) in out.order.iter().enumerate() {
             out.rank[i] = position + 1;
         }
         Ok(())
     }
 
-    /// [`Self::order_into`] for two objectives with the small sweep
-    /// (violations checked): the fronts of [`Self::sort_small_2d`], then the
-    /// crowding and order of the feasible fronts straight from the sweep's
-    /// sorted points ([`SmallOrder`]), and of the infeasible fronts through
-    /// the general crowding.
-    fn order_small_2d(
-        &mut self,
-        objectives: ObjectiveMatrix<'_>,
-        violations: Option<&[f64]>,
-        out: &mut ParetoOrder,
-    ) {
-        let n = objectives.len();
-        let feasible_fronts = self.sort_small_2d(objectives, violations, &mut out.fronts);
-        // Every entry of `crowding` is written below.
-        out.crowding.resize(n, 0.0);
-        self.small_order.start();
-        self.small_order
-            .order_feasible::<true>(self.small.buffers(), &mut out.crowding, 0);
-        // Infeasible fronts: the general crowding (their points are not
-        // sorted by objectives).
-        for front in &out.fronts.fronts()[feasible_fronts..] {
-            let distance = &mut self.front_distance;
-            distance.clear();
-            distance.resize(front.len(), 0.0);
-            self.crowding
-                .front_into(objectives, front, CrowdingVariant::Paper, distance);
-            for (&i, &d) in front.iter().zip(distance.iter()) {
-                out.crowding[i] = d;
-            }
-            self.small_order
-                .order_front(front.iter().copied().zip(distance.iter().copied()));
+    /// Lists the rows of the `fronts` fronts of the last sort front by
+    /// front, each front in lexicographic order, into `rows_by_front`
+    /// (front `k` at `front_starts[k]..front_starts[k + 1]`): a counting
+    /// sort of the lexicographic order by front.
+    fn group_rows_by_front(&mut self, fronts: usize) {
+        let starts = &mut self.front_starts;
+        starts.clear();
+        starts.resize(fronts + 1, 0);
+        for &front in &self.row_front {
+            starts[front + 1] += 1;
         }
-        self.small_order.finish(&mut out.order, &mut out.rank);
-        debug_assert_eq!(out.order.len(), n);
-    }
-
-    /// The order, ranks and first front of [`Self::order_into`] into `out`
-    /// (reusing its vectors), equal to the [`ParetoOrder`] fields of the
-    /// same call; what the MPIO variants read of the scheme each round. For
-    /// two objectives and at most 64 points (with [`SortAlgorithm::Auto`]
-    /// or [`SortAlgorithm::SmallSweep2d`]) the fused pass of `order_into`
-    /// without what only a [`ParetoOrder`] holds: no front lists but the
-    /// first, no crowding vector. Otherwise `order_into` into the sorter's
-    /// own [`ParetoOrder`].
-    ///
-    /// # Errors
-    /// As [`Self::sort_into`].
-    pub fn ranking_into(
-        &mut self,
-        objectives: ObjectiveMatrix<'_>,
-        violations: Option<&[f64]>,
-        out: &mut ParetoRanking,
-    ) -> Result<(), ParetoError> {
-        self.ranking_tail_into(objectives, violations, 0, out)
-    }
-
-    /// [`Self::ranking_into`] for a caller that reads the order only from
-    /// position `from` (0-based) on, as basic MPIO does (its only use of the
-    /// order is the `N_d` worst points). Exact: the first front, the fronts
-    /// (the points at the positions of each front are those of the front),
-    /// and the order and ranks of every point of a front that reaches
-    /// position `from` or beyond, so `order[from..]` and the ranks of its
-    /// points equal those of [`Self::ranking_into`]. Within a front that
-    /// ends before `from` the points may be in another order (on the fused
-    /// small path: ascending first objective, without computing crowding
-    /// distances); `rank` is the inverse of `order` throughout.
-    ///
-    /// ```
-    /// use loft_pareto::{ObjectiveMatrix, ParetoRanking, ParetoSorter};
-    /// // Front 1: (0, 1), (0.5, 0.5), (1, 0); front 2: (1, 1).
-    /// let data = [0.0, 1.0,  0.5, 0.5,  1.0, 0.0,  1.0, 1.0];
-    /// let mut sorter = ParetoSorter::new();
-    /// let (mut tail, mut full) = (ParetoRanking::default(), ParetoRanking::default());
-    /// sorter.ranking_tail_into(ObjectiveMatrix::new(&data, 2)?, None, 3, &mut tail)?;
-    /// sorter.ranking_into(ObjectiveMatrix::new(&data, 2)?, None, &mut full)?;
-    /// assert_eq!(tail.order[3..], full.order[3..]);
-    /// assert_eq!(tail.first_front, full.first_front);
-    /// // The first front, which ends before position 3, is by first objective.
-    /// assert_eq!(tail.order, vec![0, 1, 2, 3]);
-    /// assert_eq!(full.order, vec![0, 2, 1, 3]);
-    /// # Ok::<(), loft_pareto::ParetoError>(())
-    /// ```
-    ///
-    /// # Errors
-    /// As [`Self::sort_into`].
-    pub fn ranking_tail_into(
-        &mut self,
-        objectives: ObjectiveMatrix<'_>,
-        violations: Option<&[f64]>,
-        from: usize,
-        out: &mut ParetoRanking,
-    ) -> Result<(), ParetoError> {
-        if self.takes_fused_small_path(objectives, violations)? {
-            self.ranking_small_2d(objectives, violations, from, out);
-            return Ok(());
+        for k in 0..fronts {
+            starts[k + 1] += starts[k];
         }
-        // The caller's order and rank vectors go through the full order (no copy).
-        let mut full = std::mem::take(&mut self.full_order);
-        std::mem::swap(&mut full.order, &mut out.order);
-        std::mem::swap(&mut full.rank, &mut out.rank);
-        let result = self.order_into(objectives, violations, &mut full);
-        std::mem::swap(&mut full.order, &mut out.order);
-        std::mem::swap(&mut full.rank, &mut out.rank);
-        out.first_front.clear();
-        if result.is_ok() {
-            out.first_front.extend_from_slice(full.fronts.first());
-        }
-        self.full_order = full;
-        result
-    }
-
-    /// Whether `order_into` and `ranking_tail_into` take the fused small
-    /// two-objective path ([LP9]): two objectives, at most 64 points and an
-    /// algorithm that resolves to the small sweep; the violations are
-    /// checked then (the other paths check them themselves).
-    ///
-    /// # Errors
-    /// [`ParetoError::ViolationCount`], [`ParetoError::BadViolation`].
-    #[inline]
-    fn takes_fused_small_path(
-        &self,
-        objectives: ObjectiveMatrix<'_>,
-        violations: Option<&[f64]>,
-    ) -> Result<bool, ParetoError> {
-        let (n, m) = (objectives.len(), objectives.objectives());
-        if m != 2 || n > SMALL_2D_MAX || self.algorithm.resolve(m, n) != SortAlgorithm::SmallSweep2d
-        {
-            return Ok(false);
-        }
-        if let Some(cv) = violations {
-            check_violations(cv, n)?;
-        }
-        Ok(true)
-    }
-
-    /// [`Self::ranking_into`] for two objectives with the small sweep
-    /// (violations checked): [`Self::order_small_2d`] without the front
-    /// lists (the sweep's positions only; the first front gathered from them)
-    /// and without writing crowding distances out. The infeasible fronts
-    /// are the runs of equal violation of the sorted `(violation, point)`
-    /// pairs, each ascending by point as in the front lists.
-    fn ranking_small_2d(
-        &mut self,
-        objectives: ObjectiveMatrix<'_>,
-        violations: Option<&[f64]>,
-        exact_from: usize,
-        out: &mut ParetoRanking,
-    ) {
-        self.infeasible.clear();
-        let feasible_fronts =
-            self.small
-                .rank::<false>(objectives, violations, &mut self.infeasible);
-        let sweep = self.small.buffers();
-        self.small_order.start();
-        self.small_order
-            .order_feasible::<false>(sweep, &mut [], exact_from);
-        out.first_front.clear();
-        if feasible_fronts > 0 {
-            sweep.front_into(0, &mut out.first_front);
-        }
-        if !self.infeasible.is_empty() {
-            sort_pairs(&mut self.infeasible, &mut self.buffers.radix);
-            let mut rest = &self.infeasible[..];
-            while let Some(&(violation, _)) = rest.first() {
-                let end = rest
-                    .iter()
-                    .position(|&(v, _)| v != violation)
-                    .unwrap_or(rest.len());
-                let points = &mut self.front_points;
-                points.clear();
-                points.extend(rest[..end].iter().map(|&(_, i)| i));
-                if out.first_front.is_empty() {
-                    out.first_front.extend_from_slice(points);
-                }
-                let distance = &mut self.front_distance;
-                distance.clear();
-                distance.resize(points.len(), 0.0);
-                self.crowding
-                    .front_into(objectives, points, CrowdingVariant::Paper, distance);
-                self.small_order
-                    .order_front(points.iter().copied().zip(distance.iter().copied()));
-                rest = &rest[end..];
-            }
-        }
-        self.small_order.finish(&mut out.order, &mut out.rank);
-        debug_assert_eq!(out.order.len(), objectives.len());
-    }
-
-    /// The order of [`Self::order_into`] from its fronts and crowding.
-    fn order_fronts(&mut self, out: &mut ParetoOrder) {
-        out.order.clear();
-        for front in out.fronts.fronts() {
-            // Crowding descending, then index ascending: sort by the
-            // complemented key (crowding is >= 0 or +inf, never NaN).
-            self.order_pairs.clear();
-            self.order_pairs
-                .extend(front.iter().map(|&i| (!key(out.crowding[i]), i)));
-            if self.order_pairs.len() <= 64 {
-                insertion_sort(&mut self.order_pairs);
-            } else {
-                self.order_pairs.sort_unstable();
-            }
-            out.order.extend(self.order_pairs.iter().map(|&(_, i)| i));
+        // `starts[k]` serves as front `k`'s cursor, and ends at its end,
+        // which is where front `k + 1` starts; so the cursors are one
+        // entry to the right, and end as the starts.
+        self.rows_by_front.clear();
+        self.rows_by_front.resize(self.row_front.len(), 0);
+        starts.rotate_right(1);
+        starts[0] = 0;
+        for &r in &self.lexicographic {
+            let cursor = &mut starts[self.row_front[r] + 1];
+            self.rows_by_front[*cursor] = r;
+            *cursor += 1;
         }
     }
 
     /// Ranks the rows of `self.keys` (`m` columns) with a fast algorithm,
-    /// writing the front of row `r` into `row_rank[r]` (resized); returns the
+    /// writing the front of row `r` into `row_front[r]`; returns the
     /// number of fronts. The rows are put in lexicographic order; the sweeps
     /// walk that order directly (a duplicate of the previous row takes its
     /// front); ENS-BS and ENS-NDT first copy the distinct rows in that order,
     /// for memory locality in their scans.
-    fn rank_rows(
-        &mut self,
-        m: usize,
-        algorithm: SortAlgorithm,
-        row_rank: &mut Vec<usize>,
-    ) -> usize {
+    fn rank_rows(&mut self, m: usize) -> usize {
         let rows = self.keys.len() / m;
-        row_rank.clear();
-        row_rank.resize(rows, 0);
+        let row_front = &mut self.row_front;
+        row_front.clear();
+        row_front.resize(rows, 0);
+        lexicographic_order(&self.keys, m, &mut self.lexicographic, &mut self.buffers);
         if rows == 0 {
             return 0;
         }
-        lexicographic_order(&self.keys, m, &mut self.order, &mut self.buffers);
+        let (keys, order) = (&self.keys, &self.lexicographic);
+        let algorithm = self.algorithm.resolve(m, rows);
         match algorithm {
-            // SmallSweep2d only reaches here for more than `SMALL_2D_MAX`
-            // points (asked for, or through `Auto` with few feasible ones).
-            SortAlgorithm::Sweep2d | SortAlgorithm::SmallSweep2d => {
-                return sweep2d::rank_in_order(
-                    &self.keys,
-                    m,
-                    &self.order,
-                    &mut self.sweep2d_last,
-                    row_rank,
-                )
+            SortAlgorithm::Sweep2d => {
+                return sweep2d::rank_in_order(keys, m, order, &mut self.sweep2d_last, row_front)
             }
             SortAlgorithm::Sweep3d => {
-                return sweep3d::rank_in_order(
-                    &self.keys,
-                    m,
-                    &self.order,
-                    &mut self.staircases,
-                    row_rank,
-                )
+                return sweep3d::rank_in_order(keys, m, order, &mut self.staircases, row_front)
             }
             _ => {}
         }
@@ -568,8 +396,8 @@ impl ParetoSorter {
         self.distinct_of.resize(rows, 0);
         let mut distinct = 0;
         let mut previous: &[u64] = &[];
-        for &r in &self.order {
-            let row = &self.keys[r * m..(r + 1) * m];
+        for &r in order {
+            let row = &keys[r * m..(r + 1) * m];
             // Identical rows are adjacent in lexicographic order.
             if distinct == 0 || !rows_equal(previous, row) {
                 self.distinct_rows.extend_from_slice(row);
@@ -578,60 +406,80 @@ impl ParetoSorter {
             self.distinct_of[r] = distinct - 1;
             previous = row;
         }
-        self.distinct_rank.clear();
-        self.distinct_rank.resize(distinct, 0);
+        self.distinct_front.clear();
+        self.distinct_front.resize(distinct, 0);
         let fronts = match algorithm {
             // ENS-NDT indexes points with u32 (beyond that, ENS-BS: same answer).
             SortAlgorithm::EnsNdt if distinct < u32::MAX as usize => ndt::rank_sorted_distinct(
                 &self.distinct_rows,
                 m,
                 &mut self.ndt,
-                &mut self.distinct_rank,
+                &mut self.distinct_front,
             ),
             // EnsBs; Auto and DebFast never reach here (resolved / handled by the caller).
             _ => ens::rank_sorted_distinct(
                 &self.distinct_rows,
                 m,
                 &mut self.ens_fronts,
-                &mut self.distinct_rank,
+                &mut self.distinct_front,
             ),
         };
-        for (r, &d) in row_rank.iter_mut().zip(&self.distinct_of) {
-            *r = self.distinct_rank[d];
+        for (f, &d) in row_front.iter_mut().zip(&self.distinct_of) {
+            *f = self.distinct_front[d];
         }
         fronts
     }
 }
 
-/// Whether two rows of keys are identical (a plain loop: rows are short, and
-/// slice equality would call `memcmp`).
-#[inline]
-pub(crate) fn rows_equal(a: &[u64], b: &[u64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x == y)
-}
-
-/// Gives the infeasible `(violation key, point)` pairs of `infeasible`
-/// their fronts after the `feasible_fronts` feasible ones (one front per
-/// distinct violation, ascending): sorts them and calls `assign(front,
-/// point)` for each. Returns the total number of fronts.
-fn rank_infeasible(
-    infeasible: &mut Vec<(u64, usize)>,
-    buffers: &mut SortBuffers,
-    feasible_fronts: usize,
-    mut assign: impl FnMut(usize, usize),
-) -> usize {
-    let mut count = feasible_fronts;
-    if !infeasible.is_empty() {
-        sort_pairs(infeasible, &mut buffers.radix);
-        let mut previous = infeasible[0].0;
-        count += 1;
-        for &(v, i) in infeasible.iter() {
-            if v != previous {
-                previous = v;
-                count += 1;
-            }
-            assign(count - 1, i);
+/// Paper crowding distances of one two-objective front given as its rows
+/// in lexicographic order (`point(row)`: the point of a row of the
+/// row-major `data`), written into `crowding` by point; `false` (and
+/// `crowding` partly written) if the front holds identical points or a
+/// range that overflows, which the general crowding handles.
+///
+/// In a front, two points with the same `f1` are identical (otherwise one
+/// would dominate the other), so a front of distinct points in
+/// lexicographic order has `f1` strictly increasing and `f2` strictly
+/// decreasing: its `f2` order is the reverse, and each interior point's
+/// neighbours in both objectives are its neighbours in this order. That
+/// is the order the general crowding sorts each objective into (ties by
+/// point never arise), so the distances are the same, bit for bit: the
+/// general one adds objective 1's gap, then objective 2's, to `0.0`
+/// (`0.0 + g == g` for the gaps, which are `>= +0.0`), with the values
+/// `-0.0` and `0.0` merged, which changes no gap between distinct values.
+fn crowding_2d(
+    data: &[f64],
+    rows: &[usize],
+    point: impl Fn(usize) -> usize,
+    crowding: &mut [f64],
+) -> bool {
+    let l = rows.len();
+    let at = |j: usize| {
+        let i = point(rows[j]);
+        (i, data[2 * i], data[2 * i + 1])
+    };
+    if l <= 2 {
+        for j in 0..l {
+            crowding[at(j).0] = f64::INFINITY;
         }
+        return true;
     }
-    count
+    let (first, last) = (at(0), at(l - 1));
+    let range1 = last.1 - first.1;
+    let range2 = first.2 - last.2;
+    if !(range1.is_finite() && range2.is_finite()) || at(l - 2).1 == last.1 {
+        return false;
+    }
+    crowding[first.0] = f64::INFINITY;
+    crowding[last.0] = f64::INFINITY;
+    let (mut before, mut current) = (first, at(1));
+    for j in 2..l {
+        let after = at(j);
+        if current.1 == before.1 {
+            return false;
+        }
+        crowding[current.0] = (after.1 - before.1) / range1 + (before.2 - after.2) / range2;
+        (before, current) = (current, after);
+    }
+    true
 }

@@ -4,7 +4,7 @@ mod common;
 
 use loft_pareto::{
     constrained_non_dominated_sort, crowding_distance, pareto_order, try_non_dominated_sort,
-    CrowdingVariant, ObjectiveMatrix, ParetoError, ParetoSorter, SortAlgorithm,
+    CrowdingVariant, Fronts, ObjectiveMatrix, ParetoError, ParetoSorter, SortAlgorithm,
 };
 
 fn all_algorithms() -> impl Iterator<Item = SortAlgorithm> {
@@ -137,7 +137,9 @@ fn malformed_matrices_and_violations_are_typed_errors() {
             "{err:?}"
         );
         assert!(pareto_order(view, Some(&[bad, 0.0])).is_err());
-        assert!(ParetoSorter::new().sort(view, Some(&[bad, 0.0])).is_err());
+        assert!(ParetoSorter::new()
+            .sort_into(view, Some(&[bad, 0.0]), &mut Fronts::default())
+            .is_err());
     }
     // -0.0 is a valid (feasible) violation.
     let f = constrained_non_dominated_sort(view, &[-0.0, 0.0], SortAlgorithm::Auto).unwrap();

@@ -13,15 +13,14 @@ use loft_pareto::{
     compare, constrained_compare, constrained_dominates, crowding_distance, crowding_distances,
     dominates, non_dominated_sort, pareto_order, try_crowding_distances, try_non_dominated_sort,
     Archive, CrowdingVariant, Dominance, Fronts, Insertion, ObjectiveMatrix, ParetoError,
-    ParetoOrder, ParetoRanking, ParetoSorter, SortAlgorithm,
+    ParetoOrder, ParetoSorter, SortAlgorithm,
 };
 use proptest::prelude::*;
 
-const ALGORITHMS: [SortAlgorithm; 7] = [
+const ALGORITHMS: [SortAlgorithm; 6] = [
     SortAlgorithm::Auto,
     SortAlgorithm::DebFast,
     SortAlgorithm::Sweep2d,
-    SortAlgorithm::SmallSweep2d,
     SortAlgorithm::Sweep3d,
     SortAlgorithm::EnsBs,
     SortAlgorithm::EnsNdt,
@@ -653,12 +652,10 @@ proptest! {
             }
         }
         // The order of the Pareto sorting scheme: a permutation, its inverse
-        // the ranks, no NaN crowding; the lean ranking equals it.
+        // the ranks, no NaN crowding.
         let mut order = ParetoOrder::default();
-        let mut ranking = ParetoRanking::default();
         let mut sorter = ParetoSorter::new();
         sorter.order_into(view, None, &mut order).unwrap();
-        sorter.ranking_into(view, None, &mut ranking).unwrap();
         let mut sorted = order.order.clone();
         sorted.sort_unstable();
         prop_assert_eq!(sorted, (0..points.n()).collect::<Vec<_>>());
@@ -666,8 +663,6 @@ proptest! {
             prop_assert_eq!(order.rank[i], position + 1);
         }
         prop_assert!(order.crowding.iter().all(|c| !c.is_nan()));
-        prop_assert_eq!(&ranking.order, &order.order);
-        prop_assert_eq!(&ranking.rank, &order.rank);
         prop_assert_eq!(pareto_order(view, None).unwrap(), order);
     }
 

@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use loft_pareto::{
     constrained_non_dominated_sort, crowding_distances, pareto_order, CrowdingVariant,
-    ObjectiveMatrix, ParetoOrder, ParetoRanking, ParetoSorter, SortAlgorithm,
+    ObjectiveMatrix, ParetoOrder, ParetoSorter, SortAlgorithm,
 };
 use proptest::prelude::*;
 
@@ -47,33 +47,30 @@ fn check_order(
     Ok(())
 }
 
-/// `sorter.ranking_into` (a sorter of `algorithm`, possibly used before)
-/// gives the order, ranks and first front of `order_into` on a fresh sorter
-/// of the same algorithm, or the same error.
-fn check_ranking(
+/// `sorter.order_into` (a sorter of `algorithm`, possibly used before)
+/// gives the result of `order_into` on a fresh sorter of the same
+/// algorithm, or the same error.
+fn check_reused(
     algorithm: SortAlgorithm,
     sorter: &mut ParetoSorter,
     points: &PointSet,
     cv: Option<&[f64]>,
-    out: &mut ParetoRanking,
+    out: &mut ParetoOrder,
 ) -> Result<(), TestCaseError> {
     let view = points.view();
-    let mut full = ParetoOrder::default();
-    let want = ParetoSorter::with_algorithm(algorithm).order_into(view, cv, &mut full);
-    let got = sorter.ranking_into(view, cv, out);
+    let mut fresh = ParetoOrder::default();
+    let want = ParetoSorter::with_algorithm(algorithm).order_into(view, cv, &mut fresh);
+    let got = sorter.order_into(view, cv, out);
     // As text: an error may carry a NaN (unequal to itself).
     prop_assert_eq!(format!("{got:?}"), format!("{want:?}"));
     if want.is_ok() {
-        prop_assert_eq!(&out.order, &full.order);
-        prop_assert_eq!(&out.rank, &full.rank);
-        prop_assert_eq!(&out.first_front, &full.fronts.first().to_vec());
+        prop_assert_eq!(&*out, &fresh);
     }
     Ok(())
 }
 
-const ALGORITHMS: [SortAlgorithm; 7] = [
+const ALGORITHMS: [SortAlgorithm; 6] = [
     SortAlgorithm::Auto,
-    SortAlgorithm::SmallSweep2d,
     SortAlgorithm::Sweep2d,
     SortAlgorithm::Sweep3d,
     SortAlgorithm::EnsBs,
@@ -84,59 +81,25 @@ const ALGORITHMS: [SortAlgorithm; 7] = [
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
-    /// The lean ranking equals `order_into`'s fields for every algorithm
-    /// (the fused small path and all the general ones, errors for too many
-    /// objectives included), one to three objectives, up to 100 points
-    /// (beyond the small path's 64), with and without violations, one
-    /// sorter reused through inputs of different sizes.
+    /// Every algorithm (errors for too many objectives included) gives the
+    /// order of Deb's fronts and the reference crowding, one to three
+    /// objectives, up to 100 points, with and without violations; one
+    /// sorter reused through inputs of different sizes gives what a fresh
+    /// one gives.
     #[test]
-    fn ranking_into_equals_order_into(
+    fn every_algorithm_gives_the_order_and_a_reused_sorter_too(
         algorithm in prop::sample::select(ALGORITHMS.to_vec()),
         cases in prop::collection::vec((constrained_points(1..=3, 100), any::<bool>()), 1..5),
     ) {
         let mut sorter = ParetoSorter::with_algorithm(algorithm);
-        let mut out = ParetoRanking::default();
+        let mut out = ParetoOrder::default();
         for ((points, cv), constrained) in &cases {
             let cv = constrained.then_some(cv.as_slice());
-            check_ranking(algorithm, &mut sorter, points, cv, &mut out)?;
+            check_reused(algorithm, &mut sorter, points, cv, &mut out)?;
+            if algorithm.supports(points.m) {
+                check_order(points, cv, &out)?;
+            }
         }
-    }
-
-    /// The tail ranking: exact from position `from` on (order and ranks),
-    /// the first front, and the fronts position by position; `rank` the
-    /// inverse of `order`; for every algorithm, with and without
-    /// violations, `from` anywhere from 0 to beyond the end.
-    #[test]
-    fn ranking_tail_into_is_exact_from_its_position(
-        algorithm in prop::sample::select(ALGORITHMS.to_vec()),
-        ((points, cv), constrained) in (constrained_points(1..=3, 70), any::<bool>()),
-        from_fraction in 0.0f64..1.2,
-    ) {
-        let n = points.n();
-        let cv = constrained.then_some(cv.as_slice());
-        let view = points.view();
-        let mut full = ParetoOrder::default();
-        if ParetoSorter::with_algorithm(algorithm).order_into(view, cv, &mut full).is_err() {
-            return Ok(()); // the errors are those of `ranking_into` (tested above)
-        }
-        let from = (from_fraction * n as f64) as usize;
-        let mut sorter = ParetoSorter::with_algorithm(algorithm);
-        let mut tail = ParetoRanking::default();
-        sorter.ranking_tail_into(view, cv, from, &mut tail).unwrap();
-        prop_assert_eq!(&tail.first_front, &full.fronts.first().to_vec());
-        let start = from.min(n);
-        prop_assert_eq!(&tail.order[start..], &full.order[start..]);
-        for &i in &full.order[start..] {
-            prop_assert_eq!(tail.rank[i], full.rank[i]);
-        }
-        for (position, (&t, &f)) in tail.order.iter().zip(&full.order).enumerate() {
-            prop_assert_eq!(full.fronts.rank()[t], full.fronts.rank()[f], "position {}", position);
-            prop_assert_eq!(tail.rank[t], position + 1);
-        }
-        // The reused sorter then gives the full ranking again.
-        let mut again = ParetoRanking::default();
-        sorter.ranking_into(view, cv, &mut again).unwrap();
-        prop_assert_eq!(&again.order, &full.order);
     }
 
     #[test]
@@ -147,10 +110,10 @@ proptest! {
         check_order(&points, Some(&cv), &o)?;
     }
 
-    /// Two objectives up to the small-sweep limit and beyond (grid points:
-    /// many duplicates and ties): the fused crowding of `order_into` (all
-    /// points feasible, `None` or all-zero violations) against the fronts of
-    /// Deb's sort and the crowding of the per-front reference.
+    /// Two objectives (grid points: many duplicates and ties): the crowding
+    /// of `order_into` (all points feasible, `None` or all-zero violations)
+    /// against the fronts of Deb's sort and the crowding of the per-front
+    /// reference.
     #[test]
     fn two_objective_order_matches_the_reference(points in points(2..=2, 70)) {
         let n = points.n();
@@ -159,9 +122,6 @@ proptest! {
         sorter.order_into(points.view(), None, &mut out).unwrap();
         check_order(&points, None, &out)?;
         sorter.order_into(points.view(), Some(&vec![0.0; n]), &mut out).unwrap();
-        check_order(&points, None, &out)?;
-        let mut small = ParetoSorter::with_algorithm(SortAlgorithm::SmallSweep2d);
-        small.order_into(points.view(), None, &mut out).unwrap();
         check_order(&points, None, &out)?;
     }
 
@@ -178,10 +138,11 @@ proptest! {
     }
 }
 
-/// Violations that do not fit are the errors of `order_into`, on the fused
-/// path and the general one.
+/// Violations that do not fit are typed errors of `order_into`, with
+/// `Auto` and with an explicit algorithm, and a failed call leaves the
+/// sorter usable.
 #[test]
-fn ranking_into_rejects_bad_violations() {
+fn order_into_rejects_bad_violations() {
     let data = [0.0, 1.0, 1.0, 0.0, 0.5, 0.5];
     let points = PointSet {
         m: 2,
@@ -189,46 +150,47 @@ fn ranking_into_rejects_bad_violations() {
     };
     for algorithm in [SortAlgorithm::Auto, SortAlgorithm::Sweep2d] {
         let mut sorter = ParetoSorter::with_algorithm(algorithm);
-        let mut out = ParetoRanking::default();
+        let mut out = ParetoOrder::default();
         for cv in [
             vec![0.0, 0.0],
             vec![0.0, -1.0, 0.0],
             vec![0.0, f64::NAN, 0.0],
         ] {
-            check_ranking(algorithm, &mut sorter, &points, Some(&cv), &mut out).unwrap();
+            check_reused(algorithm, &mut sorter, &points, Some(&cv), &mut out).unwrap();
             assert!(sorter
-                .ranking_into(points.view(), Some(&cv), &mut out)
+                .order_into(points.view(), Some(&cv), &mut out)
                 .is_err());
         }
+        check_reused(algorithm, &mut sorter, &points, None, &mut out).unwrap();
     }
 }
 
-/// The lean ranking of the hand example: infeasible point last; the first
-/// front is feasible. With every point infeasible, the first front is the
+/// The hand example with violations: the infeasible point last, the first
+/// front feasible; with every point infeasible, the first front is the
 /// least violating one.
 #[test]
-fn hand_computed_ranking() {
+fn hand_computed_constrained_order() {
     let data = [
         0.2, 0.7, 1.0, 1.0, 0.0, 1.0, 0.6, 0.35, 1.0, 0.0, 0.5, 0.4, -1.0, -1.0,
     ];
     let view = ObjectiveMatrix::new(&data, 2).unwrap();
     let mut sorter = ParetoSorter::new();
-    let mut out = ParetoRanking::default();
+    let mut out = ParetoOrder::default();
     let cv = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3];
-    sorter.ranking_into(view, Some(&cv), &mut out).unwrap();
+    sorter.order_into(view, Some(&cv), &mut out).unwrap();
     assert_eq!(out.order, vec![2, 4, 0, 3, 5, 1, 6]);
     assert_eq!(out.rank, vec![3, 6, 1, 4, 2, 5, 7]);
-    assert_eq!(out.first_front, vec![0, 2, 3, 4, 5]);
+    assert_eq!(out.fronts.first(), &[0, 2, 3, 4, 5]);
     let cv = [0.5, 0.2, 0.5, 0.2, 0.9, 0.5, 0.2];
-    sorter.ranking_into(view, Some(&cv), &mut out).unwrap();
-    assert_eq!(out.first_front, vec![1, 3, 6]);
+    sorter.order_into(view, Some(&cv), &mut out).unwrap();
+    assert_eq!(out.fronts.first(), &[1, 3, 6]);
     // Front {1, 3, 6}: (1, 1), (0.6, 0.35), (-1, -1); crowding inf, 2, inf:
     // the extremes 1 and 6 by index, then 3.
     assert_eq!(&out.order[..3], &[1, 6, 3]);
     sorter
-        .ranking_into(ObjectiveMatrix::new(&[], 2).unwrap(), None, &mut out)
+        .order_into(ObjectiveMatrix::new(&[], 2).unwrap(), None, &mut out)
         .unwrap();
-    assert_eq!(out, ParetoRanking::default());
+    assert_eq!(out, ParetoOrder::default());
 }
 
 #[test]

@@ -127,11 +127,10 @@ fn seeded_thousands_agree_with_deb() {
     }
 }
 
-/// Around the size where `Auto` switches from `SmallSweep2d` to `Sweep2d`
-/// (64 points; for constrained sorting, 64 feasible points), with ties and
-/// with a varying share of infeasible points.
+/// Optimizer population sizes and a little beyond, with ties and with a
+/// varying share of infeasible points.
 #[test]
-fn small_sweep_boundary_agrees_with_deb() {
+fn population_sizes_agree_with_deb() {
     use rand::Rng;
     for m in 1..=2 {
         for n in [1, 2, 17, 40, 63, 64, 65, 66, 100, 130] {
@@ -284,7 +283,7 @@ fn unsupported_algorithm_is_a_typed_error_or_a_documented_fallback() {
         Err(ParetoError::UnsupportedObjectives { .. })
     ));
     assert!(ParetoSorter::with_algorithm(SortAlgorithm::Sweep2d)
-        .sort(view, None)
+        .sort_into(view, None, &mut Fronts::default())
         .is_err());
     // The infallible entry point falls back to Auto: same answer.
     assert_eq!(non_dominated_sort(view, SortAlgorithm::Sweep2d), expected);

@@ -16,7 +16,7 @@
 //! `docs/performance.md`); the bench covers both.
 
 use super::{first_front_without_dominator, open_front};
-use crate::sorter::rows_equal;
+use crate::keys::rows_equal;
 
 /// A front's staircase: `(f2, f3)` keys, `f2` strictly increasing, `f3` strictly decreasing.
 pub(crate) type Staircase = Vec<(u64, u64)>;

@@ -1,19 +1,21 @@
-//! The fused small two-objective path of `ParetoSorter::order_into` (and
-//! the small sweep of `sort_into`) against a reference computed without it:
-//! fronts from Deb's sort, crowding distances straight from the definition
-//! (and from the per-front general path), the order by (front, crowding
-//! descending, index). Crowding is compared bit for bit. Inputs: up to 64
-//! points (the small path's limit) from small grids (ties, duplicates,
-//! `-0.0`), layered sets with any number of fronts, huge values (ranges that
-//! overflow, taken in halves), with and without violations; one sorter is reused
-//! across inputs of different sizes.
+//! `ParetoSorter::order_into` and `sort_into` for two objectives against a
+//! reference computed independently: fronts from Deb's sort, crowding
+//! distances straight from the definition (and from the general per-front
+//! crowding), the order by (front, crowding descending, index). Crowding is
+//! compared bit for bit, since for two objectives `order_into` takes each
+//! front's crowding from the sort's lexicographic order instead of sorting
+//! the front again. Inputs: optimizer population sizes and beyond, from
+//! small grids (ties, duplicates, `-0.0`), layered sets with any number of
+//! fronts, huge values (ranges that overflow, taken in halves), with and
+//! without violations; every algorithm; one sorter is reused across inputs
+//! of different sizes.
 
 mod common;
 
 use common::*;
 use loft_pareto::{
     constrained_non_dominated_sort, crowding_distances, CrowdingVariant, Fronts, ObjectiveMatrix,
-    ParetoOrder, ParetoRanking, ParetoSorter, SortAlgorithm,
+    ParetoOrder, ParetoSorter, SortAlgorithm,
 };
 use proptest::prelude::*;
 
@@ -99,8 +101,7 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
-/// `order_into`, `ranking_into` and `sort_into` of `sorter` on `points`
-/// equal the reference.
+/// `order_into` and `sort_into` of `sorter` on `points` equal the reference.
 fn check(
     sorter: &mut ParetoSorter,
     points: &PointSet,
@@ -108,8 +109,9 @@ fn check(
 ) -> Result<(), TestCaseError> {
     let want = reference(points, violations);
     let view = points.view();
-    // The general crowding (the path the fast one replaced) agrees with the
-    // definition, bit for bit: the reference is the old behaviour.
+    // The general crowding (what `order_into` computes for fronts with
+    // duplicates or overflowing ranges) agrees with the definition, bit for
+    // bit.
     let general = crowding_distances(view, &want.fronts, CrowdingVariant::Paper);
     prop_assert!(
         same_bits(&general, &want.crowding),
@@ -128,11 +130,6 @@ fn check(
     );
     prop_assert_eq!(&got.order, &want.order);
     prop_assert_eq!(&got.rank, &want.rank);
-    let mut ranking = ParetoRanking::default();
-    sorter.ranking_into(view, violations, &mut ranking).unwrap();
-    prop_assert_eq!(&ranking.order, &want.order);
-    prop_assert_eq!(&ranking.rank, &want.rank);
-    prop_assert_eq!(&ranking.first_front[..], want.fronts.first());
     let mut fronts = Fronts::default();
     sorter.sort_into(view, violations, &mut fronts).unwrap();
     prop_assert_eq!(&fronts, &want.fronts);
@@ -151,18 +148,18 @@ fn grid_value(levels: u32, scale: f64) -> impl Strategy<Value = f64> {
 }
 
 prop_compose! {
-    /// Up to 64 two-objective points on a small grid.
-    fn grid_2d()(n in 0usize..=64, levels in 1u32..7, scale in prop::sample::select(vec![1.0, 3.0, 1e-3]))
+    /// Up to 130 two-objective points on a small grid.
+    fn grid_2d()(n in 0usize..=130, levels in 1u32..7, scale in prop::sample::select(vec![1.0, 3.0, 1e-3]))
         (data in prop::collection::vec(grid_value(levels, scale), 2 * n)) -> PointSet {
         PointSet { m: 2, data }
     }
 }
 
 prop_compose! {
-    /// Up to 64 points in `layers` fronts: layer `k` on the line
+    /// Up to 130 points in `layers` fronts: layer `k` on the line
     /// `f1 + f2 = 2k + 1` (every point of a layer dominates every point of
     /// the next), positions on a grid (duplicates), layers shuffled.
-    fn layered_2d()(n in 1usize..=64, layers in 1usize..=64)
+    fn layered_2d()(n in 1usize..=130, layers in 1usize..=64)
         (cells in prop::collection::vec((0..layers, 0u32..8), n)) -> PointSet {
         let data = cells
             .iter()
@@ -176,10 +173,10 @@ prop_compose! {
 }
 
 prop_compose! {
-    /// Up to 64 points with some huge values: ranges that overflow to
+    /// Up to 130 points with some huge values: ranges that overflow to
     /// infinity, measured in halves by both paths (finite distances, never
     /// NaN).
-    fn huge_2d()(n in 0usize..=64)
+    fn huge_2d()(n in 0usize..=130)
         (data in prop::collection::vec(
             prop_oneof![
                 3 => (0u32..4).prop_map(f64::from),
@@ -197,7 +194,7 @@ fn points_2d() -> impl Strategy<Value = PointSet> {
         3 => grid_2d(),
         2 => layered_2d(),
         1 => huge_2d(),
-        2 => continuous_points(2..=2, 64),
+        2 => continuous_points(2..=2, 130),
     ]
 }
 
@@ -232,7 +229,7 @@ proptest! {
 
     #[test]
     fn order_into_equals_the_reference((points, violations) in case()) {
-        for algorithm in [SortAlgorithm::Auto, SortAlgorithm::SmallSweep2d] {
+        for algorithm in std::iter::once(SortAlgorithm::Auto).chain(SortAlgorithm::CONCRETE) {
             check(&mut ParetoSorter::with_algorithm(algorithm), &points, violations.as_deref())?;
         }
     }
@@ -248,9 +245,8 @@ proptest! {
     }
 }
 
-/// Every number of fronts from 1 to 64 (a front per layer, shuffled): the
-/// sweep's peeling from a single pass up to one pass per point, and the
-/// fused order over as many fronts.
+/// Every number of fronts from 1 to 64 (a front per layer, shuffled), up
+/// to one point per front.
 #[test]
 fn every_number_of_fronts_up_to_64() {
     use rand::seq::SliceRandom;
@@ -300,9 +296,9 @@ fn edge_cases_equal_the_reference() {
     }
 }
 
-/// The scheme's hand example (spec §3.2) through the fused path.
+/// The scheme's hand example (spec §3.2).
 #[test]
-fn hand_computed_small_order() {
+fn hand_computed_order_2d() {
     let data = [0.0, 1.0, 0.2, 0.7, 0.5, 0.4, 0.6, 0.35, 1.0, 0.0, 1.0, 1.0];
     let mut out = ParetoOrder::default();
     ParetoSorter::new()
