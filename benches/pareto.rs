@@ -19,7 +19,7 @@ use criterion::{
 use loft_core::rng_from_seed;
 use loft_pareto::{
     crowding_distance, pareto_order, try_non_dominated_sort, Archive, CrowdingVariant, Fronts,
-    ObjectiveMatrix, ParetoOrder, ParetoRanking, ParetoSorter, SortAlgorithm,
+    ObjectiveMatrix, ParetoOrder, ParetoSorter, SortAlgorithm,
 };
 use rand::Rng;
 
@@ -55,7 +55,6 @@ fn algorithm_name(algorithm: SortAlgorithm) -> &'static str {
         SortAlgorithm::Sweep3d => "Sweep3d",
         SortAlgorithm::EnsBs => "EnsBs",
         SortAlgorithm::EnsNdt => "EnsNdt",
-        SortAlgorithm::SmallSweep2d => "SmallSweep2d",
         _ => "other",
     }
 }
@@ -254,13 +253,12 @@ fn near_convex_front(n: usize, seed: u64) -> Vec<f64> {
 /// The optimizers' inner loop: `order_into` of small two-objective
 /// populations (the modified MPIO orders 58 down to 20 points, NSGA-II the
 /// 40 of parents and children), each case a batch of 16 populations sorted
-/// one after the other. `small` is `Auto` (the fused small path), `general`
-/// the same call through `Sweep2d` (key preparation, the O(N log N) sweep,
-/// per-front crowding sorts): the baseline measured in the same run.
-/// `ranking` is `ranking_into` with `Auto` (the fused path without the
-/// front lists and crowding vector: what the MPIO variants call). Sixteen
-/// populations repeated are few enough for the branch predictor to learn
-/// their branches, unlike an optimizer's (see `order_small_2d_varied`).
+/// one after the other. `small` is `Auto` (the small-population sweep on
+/// the `f64` values), `general` the same call through `Sweep2d` (key
+/// preparation and the general lexicographic sort): the baseline measured
+/// in the same run. Sixteen populations repeated are few enough for the
+/// branch predictor to learn their branches, unlike an optimizer's (see
+/// `order_small_2d_varied`).
 fn order_small_2d(c: &mut Criterion) {
     let mut group = c.benchmark_group("pareto/order-small-2d");
     let cases: [(&str, usize); 4] = [
@@ -294,7 +292,7 @@ fn order_small_2d_varied(c: &mut Criterion) {
     group.finish();
 }
 
-/// The `small`, `general` and `ranking` benchmarks of [`order_small_2d`]
+/// The `small` and `general` benchmarks of [`order_small_2d`]
 /// over `populations` (of `n` points each), named `{case}/{variant}/{n}`.
 fn order_variants(
     group: &mut BenchmarkGroup<'_, WallTime>,
@@ -317,18 +315,6 @@ fn order_variants(
             })
         });
     }
-    let mut sorter = ParetoSorter::new();
-    let mut ranking = ParetoRanking::default();
-    group.bench_function(BenchmarkId::new(format!("{case}/ranking"), n), |b| {
-        b.iter(|| {
-            each_view(populations, |view| {
-                sorter
-                    .ranking_into(view, None, &mut ranking)
-                    .expect("valid");
-                black_box(ranking.order[0]);
-            })
-        })
-    });
 }
 
 /// Archive insertion: 780 candidates (the modified MPIO's budget) of two and

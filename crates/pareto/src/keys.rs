@@ -189,12 +189,14 @@ pub(crate) fn lexicographic_order(
         while end < n && keys[order[end] * m] == first {
             end += 1;
         }
-        let run = &mut order[start..end];
-        if run.len() <= INSERTION_THRESHOLD {
-            // Runs of ties are short on most inputs.
-            insertion_sort_by(run, |&a, &b| (tail(a), a) > (tail(b), b));
-        } else {
-            run.sort_unstable_by(|&a, &b| tail(a).cmp(tail(b)).then(a.cmp(&b)));
+        if end - start > 1 {
+            let run = &mut order[start..end];
+            if run.len() <= INSERTION_THRESHOLD {
+                // Runs of ties are short on most inputs.
+                insertion_sort_by(run, |&a, &b| (tail(a), a) > (tail(b), b));
+            } else {
+                run.sort_unstable_by(|&a, &b| tail(a).cmp(tail(b)).then(a.cmp(&b)));
+            }
         }
         start = end;
     }

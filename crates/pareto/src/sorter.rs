@@ -77,9 +77,10 @@ pub struct ParetoSorter {
     /// `(violation key, point)` of the infeasible points.
     infeasible: Vec<(u64, usize)>,
     crowding: CrowdingWorkspace,
-    /// `order_into`: the rows grouped by front, each front in lexicographic order.
-    rows_by_front: Vec<usize>,
-    /// `order_into`: where each front starts in `rows_by_front`, and its end.
+    /// `order_into`: the feasible points grouped by front, each front in
+    /// lexicographic order (two objectives).
+    by_front: Vec<usize>,
+    /// `order_into`: where each front starts in `by_front`, and its end.
     front_starts: Vec<usize>,
     /// `order_into`: one front's distances, in the order of its point list.
     front_distance: Vec<f64>,
@@ -167,40 +168,23 @@ impl ParetoSorter {
         } else {
             n
         };
-        let feasible_fronts = if self.algorithm == SortAlgorithm::Auto
-            && m == 2
-            && rows <= sweep2d::SMALL
-        {
-            self.row_front.clear();
-            self.row_front.resize(rows, 0);
-            let (data, order, rank) = (
-                objectives.as_slice(),
-                &mut self.lexicographic,
-                &mut self.row_front,
-            );
-            if self.constrained {
-                sweep2d::rank_small(data, self.feasible.iter().copied(), order, rank)
-            } else {
-                sweep2d::rank_small(data, 0..n, order, rank)
-            }
-        } else {
-            self.keys.clear();
-            if self.constrained {
-                for &i in &self.feasible {
-                    self.keys.extend(objectives.row(i).iter().map(|&v| key(v)));
-                }
-            } else {
-                self.keys
-                    .extend(objectives.as_slice().iter().map(|&v| key(v)));
-            }
-            self.rank_rows(m)
-        };
+        // The fronts of the rows, written straight into `out` when the
+        // rows are the points.
+        let mut row_front = std::mem::take(&mut self.row_front);
         let rank = out.rank_buffer();
-        rank.clear();
-        rank.resize(n, 0);
-        for (r, &front) in self.row_front.iter().enumerate() {
-            rank[self.point(r)] = front;
+        let feasible_fronts = self.rank_rows(
+            objectives,
+            rows,
+            if self.constrained { &mut row_front } else { rank },
+        );
+        if self.constrained {
+            rank.clear();
+            rank.resize(n, 0);
+            for (&i, &front) in self.feasible.iter().zip(&row_front) {
+                rank[i] = front;
+            }
         }
+        self.row_front = row_front;
         // Infeasible points after the feasible fronts: one front per
         // distinct violation, ascending.
         let mut count = feasible_fronts;
@@ -217,16 +201,6 @@ impl ParetoSorter {
         }
         out.rebuild_fronts(count);
         Ok((feasible_fronts, true))
-    }
-
-    /// The point of row `r` of the last sort.
-    #[inline]
-    fn point(&self, r: usize) -> usize {
-        if self.constrained {
-            self.feasible[r]
-        } else {
-            r
-        }
     }
 
     /// Crowding distance of every point within its front of `fronts`
@@ -291,42 +265,54 @@ impl ParetoSorter {
         // points in the sort's lexicographic order (see `crowding_2d`).
         let two_objectives = in_order && objectives.objectives() == 2;
         if two_objectives {
-            self.group_rows_by_front(feasible_fronts);
+            let row_front = std::mem::take(&mut self.row_front);
+            let ranks = if self.constrained {
+                &row_front[..]
+            } else {
+                out.fronts.rank()
+            };
+            self.group_by_front(feasible_fronts, ranks);
+            self.row_front = row_front;
         }
         out.crowding.clear();
         out.crowding.resize(n, 0.0);
         out.order.clear();
         for (k, front) in out.fronts.fronts().iter().enumerate() {
+            let mut start = out.order.len();
             let fast = two_objectives && k < feasible_fronts && {
-                let rows = &self.rows_by_front[self.front_starts[k]..self.front_starts[k + 1]];
-                crowding_2d(
-                    objectives.as_slice(),
-                    rows,
-                    |r| self.point(r),
-                    &mut out.crowding,
-                )
+                let points = &self.by_front[self.front_starts[k]..self.front_starts[k + 1]];
+                crowding_2d(objectives.as_slice(), points, &mut out.crowding)
+                    && match *points {
+                        // Two or more points: the extremes (`+inf`) first, by
+                        // index, then the interior points.
+                        [first, ref interior @ .., last] => {
+                            out.order.push(first.min(last));
+                            out.order.push(first.max(last));
+                            start += 2;
+                            out.order.extend_from_slice(interior);
+                            true
+                        }
+                        _ => {
+                            out.order.extend_from_slice(points);
+                            true
+                        }
+                    }
             };
             if !fast {
-                let distance = &mut self.front_distance;
-                distance.clear();
-                distance.resize(front.len(), 0.0);
-                self.crowding
-                    .front_into(objectives, front, CrowdingVariant::Paper, distance);
-                for (&i, &d) in front.iter().zip(distance.iter()) {
-                    out.crowding[i] = d;
-                }
+                self.general_crowding(objectives, front, &mut out.crowding);
+                out.order.extend_from_slice(front);
             }
             // Crowding descending, then index ascending (crowding is never
             // NaN, so this is a total order).
-            let start = out.order.len();
-            out.order.extend_from_slice(front);
             let (segment, crowding) = (&mut out.order[start..], &out.crowding);
             if segment.len() <= 64 {
                 insertion_sort_by(segment, |&a, &b| {
                     crowding[a] < crowding[b] || (crowding[a] == crowding[b] && a > b)
                 });
             } else {
-                segment.sort_unstable_by(|&a, &b| crowding[b].total_cmp(&crowding[a]).then(a.cmp(&b)));
+                segment.sort_unstable_by(|&a, &b| {
+                    crowding[b].total_cmp(&crowding[a]).then(a.cmp(&b))
+                });
             }
         }
         out.rank.clear();
@@ -337,46 +323,94 @@ impl ParetoSorter {
         Ok(())
     }
 
-    /// Lists the rows of the `fronts` fronts of the last sort front by
-    /// front, each front in lexicographic order, into `rows_by_front`
-    /// (front `k` at `front_starts[k]..front_starts[k + 1]`): a counting
-    /// sort of the lexicographic order by front.
-    fn group_rows_by_front(&mut self, fronts: usize) {
+    /// Paper crowding of the points `front` written into `crowding`.
+    fn general_crowding(
+        &mut self,
+        objectives: ObjectiveMatrix<'_>,
+        front: &[usize],
+        crowding: &mut [f64],
+    ) {
+        let distance = &mut self.front_distance;
+        distance.clear();
+        distance.resize(front.len(), 0.0);
+        self.crowding
+            .front_into(objectives, front, CrowdingVariant::Paper, distance);
+        for (&i, &d) in front.iter().zip(distance.iter()) {
+            crowding[i] = d;
+        }
+    }
+
+    /// Lists the points of the rows of the `fronts` fronts of the last
+    /// sort front by front, each front in lexicographic order, into
+    /// `by_front` (front `k` at `front_starts[k]..front_starts[k + 1]`): a
+    /// counting sort of the lexicographic order by front.
+    fn group_by_front(&mut self, fronts: usize, row_front: &[usize]) {
         let starts = &mut self.front_starts;
         starts.clear();
         starts.resize(fronts + 1, 0);
-        for &front in &self.row_front {
+        for &front in row_front {
             starts[front + 1] += 1;
         }
         for k in 0..fronts {
             starts[k + 1] += starts[k];
         }
-        // `starts[k]` serves as front `k`'s cursor, and ends at its end,
-        // which is where front `k + 1` starts; so the cursors are one
-        // entry to the right, and end as the starts.
-        self.rows_by_front.clear();
-        self.rows_by_front.resize(self.row_front.len(), 0);
+        // `starts[k + 1]` serves as front `k`'s cursor: it ends at front
+        // `k`'s end, which is where front `k + 1` starts.
         starts.rotate_right(1);
         starts[0] = 0;
+        self.by_front.clear();
+        self.by_front.resize(row_front.len(), 0);
         for &r in &self.lexicographic {
-            let cursor = &mut starts[self.row_front[r] + 1];
-            self.rows_by_front[*cursor] = r;
+            let cursor = &mut starts[row_front[r] + 1];
+            self.by_front[*cursor] = r;
             *cursor += 1;
+        }
+        if self.constrained {
+            for r in &mut self.by_front {
+                *r = self.feasible[*r];
+            }
         }
     }
 
-    /// Ranks the rows of `self.keys` (`m` columns) with a fast algorithm,
-    /// writing the front of row `r` into `row_front[r]`; returns the
-    /// number of fronts. The rows are put in lexicographic order; the sweeps
-    /// walk that order directly (a duplicate of the previous row takes its
-    /// front); ENS-BS and ENS-NDT first copy the distinct rows in that order,
-    /// for memory locality in their scans.
-    fn rank_rows(&mut self, m: usize) -> usize {
-        let rows = self.keys.len() / m;
-        let row_front = &mut self.row_front;
+    /// Ranks the `rows` rows (all points of `objectives`, or the feasible
+    /// ones) with a fast algorithm, writing the front of row `r` into
+    /// `row_front[r]` (resized) and the rows in lexicographic order into
+    /// `lexicographic`; returns the number of fronts.
+    ///
+    /// Two objectives and at most [`sweep2d::SMALL`] rows with `Auto` (an
+    /// optimizer's population): [`sweep2d::rank_small`] on the values.
+    /// Otherwise the rows become integer keys in lexicographic order; the
+    /// sweeps walk that order directly (a duplicate of the previous row
+    /// takes its front); ENS-BS and ENS-NDT first copy the distinct rows in
+    /// that order, for memory locality in their scans.
+    fn rank_rows(
+        &mut self,
+        objectives: ObjectiveMatrix<'_>,
+        rows: usize,
+        row_front: &mut Vec<usize>,
+    ) -> usize {
+        let m = objectives.objectives();
         row_front.clear();
         row_front.resize(rows, 0);
-        lexicographic_order(&self.keys, m, &mut self.lexicographic, &mut self.buffers);
+        let order = &mut self.lexicographic;
+        if self.algorithm == SortAlgorithm::Auto && m == 2 && rows <= sweep2d::SMALL {
+            let data = objectives.as_slice();
+            return if self.constrained {
+                sweep2d::rank_small(data, self.feasible.iter().copied(), order, row_front)
+            } else {
+                sweep2d::rank_small(data, 0..rows, order, row_front)
+            };
+        }
+        self.keys.clear();
+        if self.constrained {
+            for &i in &self.feasible {
+                self.keys.extend(objectives.row(i).iter().map(|&v| key(v)));
+            }
+        } else {
+            self.keys
+                .extend(objectives.as_slice().iter().map(|&v| key(v)));
+        }
+        lexicographic_order(&self.keys, m, order, &mut self.buffers);
         if rows == 0 {
             return 0;
         }
@@ -431,11 +465,11 @@ impl ParetoSorter {
     }
 }
 
-/// Paper crowding distances of one two-objective front given as its rows
-/// in lexicographic order (`point(row)`: the point of a row of the
-/// row-major `data`), written into `crowding` by point; `false` (and
-/// `crowding` partly written) if the front holds identical points or a
-/// range that overflows, which the general crowding handles.
+/// Paper crowding distances of one front of two objectives (row-major
+/// `data`) given as its points in lexicographic order, written into
+/// `crowding`; `false` (and `crowding` partly written) if the front holds
+/// identical points or a range that overflows, which the general crowding
+/// handles.
 ///
 /// In a front, two points with the same `f1` are identical (otherwise one
 /// would dominate the other), so a front of distinct points in
@@ -447,39 +481,32 @@ impl ParetoSorter {
 /// general one adds objective 1's gap, then objective 2's, to `0.0`
 /// (`0.0 + g == g` for the gaps, which are `>= +0.0`), with the values
 /// `-0.0` and `0.0` merged, which changes no gap between distinct values.
-fn crowding_2d(
-    data: &[f64],
-    rows: &[usize],
-    point: impl Fn(usize) -> usize,
-    crowding: &mut [f64],
-) -> bool {
-    let l = rows.len();
-    let at = |j: usize| {
-        let i = point(rows[j]);
-        (i, data[2 * i], data[2 * i + 1])
-    };
-    if l <= 2 {
-        for j in 0..l {
-            crowding[at(j).0] = f64::INFINITY;
+fn crowding_2d(data: &[f64], front: &[usize], crowding: &mut [f64]) -> bool {
+    let at = |i: usize| (data[2 * i], data[2 * i + 1]);
+    let [first, .., last] = *front else {
+        // One point, or none.
+        for &i in front {
+            crowding[i] = f64::INFINITY;
         }
         return true;
-    }
-    let (first, last) = (at(0), at(l - 1));
-    let range1 = last.1 - first.1;
-    let range2 = first.2 - last.2;
-    if !(range1.is_finite() && range2.is_finite()) || at(l - 2).1 == last.1 {
+    };
+    let ((first1, first2), (last1, last2)) = (at(first), at(last));
+    let range1 = last1 - first1;
+    let range2 = first2 - last2;
+    if !(range1.is_finite() && range2.is_finite()) {
         return false;
     }
-    crowding[first.0] = f64::INFINITY;
-    crowding[last.0] = f64::INFINITY;
-    let (mut before, mut current) = (first, at(1));
-    for j in 2..l {
-        let after = at(j);
-        if current.1 == before.1 {
+    crowding[first] = f64::INFINITY;
+    crowding[last] = f64::INFINITY;
+    let (mut before, mut current) = (at(first), at(front[1]));
+    for (&i, &next) in front[1..].iter().zip(&front[2..]) {
+        let after = at(next);
+        if current.0 == before.0 {
             return false;
         }
-        crowding[current.0] = (after.1 - before.1) / range1 + (before.2 - after.2) / range2;
+        crowding[i] = (after.0 - before.0) / range1 + (before.1 - after.1) / range2;
         (before, current) = (current, after);
     }
-    true
+    // The last pair (the loop compared all the others).
+    current.0 != before.0
 }
