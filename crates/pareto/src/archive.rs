@@ -3,7 +3,7 @@
 use crate::crowding::{CrowdingVariant, CrowdingWorkspace};
 use crate::dominance::{compare_rows, Dominance};
 use crate::error::ParetoError;
-use crate::front_index::{Evicted, FrontIndex, Placement};
+use crate::front_index::{FrontIndex, Placement};
 use crate::matrix::{check_violations, remove_rows, ObjectiveMatrix};
 
 /// What happened to a candidate offered to an [`Archive`].
@@ -71,6 +71,8 @@ pub struct Archive {
     crowding: CrowdingWorkspace,
     members: Vec<usize>,
     distance: Vec<f64>,
+    /// Slots of evicted members (a reused buffer).
+    evicted: Vec<usize>,
 }
 
 impl Archive {
@@ -87,6 +89,7 @@ impl Archive {
             crowding: CrowdingWorkspace::default(),
             members: Vec::new(),
             distance: Vec::new(),
+            evicted: Vec::new(),
         }
     }
 
@@ -336,9 +339,8 @@ impl Archive {
     /// [`Self::insert`] in every case but the indexed one (two objectives, a
     /// feasible candidate and feasible members): an empty archive, a
     /// candidate or members infeasible, or not two objectives.
-    // Out of line, as `add_feasible_2d`: `insert` itself then saves almost
-    // no registers, which rejections (the majority) feel (~5 % of the
-    // archive's instructions in the MPIO paper call).
+    // Out of line, as `add_feasible_2d`: `insert` stays a short function
+    // for its most frequent outcome, a rejection by the index.
     #[inline(never)]
     fn insert_by_class(&mut self, x: &[f64], f: &[f64], violation: f64) -> Insertion {
         if self.is_empty() {
@@ -389,29 +391,16 @@ impl Archive {
         end: usize,
     ) -> Insertion {
         // `violation` is `0.0` or `-0.0`: stored as given, as by the scan.
-        let (d, len) = (self.dimension, self.len());
-        match self.front.replace_dominated(start, end, c1, c2) {
-            Evicted::None => self.push(x, &[c1, c2], violation),
-            Evicted::One(slot) => {
-                // Removing row `slot` and appending the candidate in one
-                // move; the length is unchanged, so no truncation either.
-                let last = len - 1;
-                self.decisions.copy_within((slot + 1) * d.., slot * d);
-                self.decisions[last * d..].copy_from_slice(x);
-                self.objective_values
-                    .copy_within((slot + 1) * 2.., slot * 2);
-                self.objective_values[last * 2..].copy_from_slice(&[c1, c2]);
-                self.violations.copy_within(slot + 1.., slot);
-                self.violations[last] = violation;
-                Insertion::Added
-            }
-            Evicted::Many(slots) => {
-                remove_rows(&mut self.decisions, d, len, slots);
-                remove_rows(&mut self.objective_values, 2, len, slots);
-                remove_rows(&mut self.violations, 1, len, slots);
-                self.push(x, &[c1, c2], violation)
-            }
-        }
+        let len = self.len();
+        let slots = self.front.replace_dominated(start, end, c1, c2);
+        remove_member_rows(
+            &mut self.decisions,
+            &mut self.objective_values,
+            &mut self.violations,
+            (self.dimension, 2, len),
+            slots,
+        );
+        self.push(x, &[c1, c2], violation)
     }
 
     /// Feasible candidate and members, any number of objectives: one scan.
@@ -537,8 +526,6 @@ impl Archive {
 
     /// Appends a member (the index, if any, already has it); a bounded
     /// archive that overflows then drops its most crowded member.
-    // Inlined (into `add_feasible_2d` above all): ~6 % of the archive's
-    // instructions in the MPIO paper call.
     #[inline(always)]
     fn push(&mut self, x: &[f64], f: &[f64], violation: f64) -> Insertion {
         self.decisions.extend_from_slice(x);
@@ -553,46 +540,36 @@ impl Archive {
     }
 
     /// Removes, keeping the order, every member from `first` on that `f`
-    /// dominates (member `first` is one). The members kept move down in runs,
-    /// one `copy_within` per run of consecutive kept members instead of one
-    /// per member (a candidate usually evicts one or two of tens).
+    /// dominates (member `first` is one).
     fn evict_dominated_from(&mut self, first: usize, f: &[f64]) {
-        let (d, m) = (self.dimension, self.objectives);
-        let len = self.len();
-        let evicted = |archive: &Self, i: usize| {
-            compare_rows(archive.member_objectives(i), f) == Dominance::Dominated
-        };
-        let mut kept = first;
-        let mut i = first + 1;
-        while i < len {
-            if evicted(self, i) {
-                i += 1;
-                continue;
-            }
-            let start = i;
-            while i < len && !evicted(self, i) {
-                i += 1;
-            }
-            self.decisions.copy_within(start * d..i * d, kept * d);
-            self.objective_values
-                .copy_within(start * m..i * m, kept * m);
-            self.violations.copy_within(start..i, kept);
-            kept += i - start;
-        }
-        self.decisions.truncate(kept * d);
-        self.objective_values.truncate(kept * m);
-        self.violations.truncate(kept);
+        let mut evicted = std::mem::take(&mut self.evicted);
+        evicted.clear();
+        evicted.push(first);
+        evicted.extend(
+            (first + 1..self.len())
+                .filter(|&i| compare_rows(self.member_objectives(i), f) == Dominance::Dominated),
+        );
+        self.remove_members(&evicted);
+        self.evicted = evicted;
+    }
+
+    /// Removes the members `slots` (ascending), keeping the order of the others.
+    fn remove_members(&mut self, slots: &[usize]) {
+        let shape = (self.dimension, self.objectives, self.len());
+        remove_member_rows(
+            &mut self.decisions,
+            &mut self.objective_values,
+            &mut self.violations,
+            shape,
+            slots,
+        );
     }
 
     fn remove(&mut self, i: usize) {
         if !self.front.is_empty() {
             self.front.remove_slot(i);
         }
-        self.decisions
-            .drain(i * self.dimension..(i + 1) * self.dimension);
-        self.objective_values
-            .drain(i * self.objectives..(i + 1) * self.objectives);
-        self.violations.remove(i);
+        self.remove_members(&[i]);
     }
 
     fn drop_most_crowded(&mut self) {
@@ -648,4 +625,19 @@ impl std::fmt::Debug for Archive {
             .field("violations", &self.violations)
             .finish()
     }
+}
+
+/// Removes the rows `slots` (ascending, distinct) from the row-major
+/// decisions, objectives and violations of `len` members of
+/// `(dimension, objectives)` values.
+fn remove_member_rows(
+    decisions: &mut Vec<f64>,
+    objective_values: &mut Vec<f64>,
+    violations: &mut Vec<f64>,
+    (dimension, objectives, len): (usize, usize, usize),
+    slots: &[usize],
+) {
+    remove_rows(decisions, dimension, len, slots);
+    remove_rows(objective_values, objectives, len, slots);
+    remove_rows(violations, 1, len, slots);
 }

@@ -32,7 +32,7 @@ pub enum CrowdingVariant {
 /// [`ParetoError::IndexOutOfRange`] naming the largest index.
 #[inline]
 pub(crate) fn check_points(points: &[usize], len: usize) -> Result<(), ParetoError> {
-    // One pass that vectorises; the ordinary case has nothing more to do.
+    // The largest index is the one to report, if any is out of range.
     match points.iter().copied().max() {
         Some(index) if index >= len => Err(ParetoError::IndexOutOfRange {
             what: "point",

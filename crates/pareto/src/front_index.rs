@@ -21,17 +21,6 @@ struct Step {
     number: u64,
 }
 
-/// The storage slots of the members a candidate evicts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Evicted<'a> {
-    /// None.
-    None,
-    /// One (the usual case).
-    One(usize),
-    /// Two or more, ascending.
-    Many(&'a [usize]),
-}
-
 /// Where a candidate `(c1, c2)` meets the staircase.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Placement {
@@ -60,7 +49,7 @@ pub(crate) struct FrontIndex {
     numbers: Vec<u64>,
     /// The number the next member gets.
     next: u64,
-    /// [`Evicted::Many`]'s slots (a reused buffer).
+    /// The slots [`Self::replace_dominated`] returns (a reused buffer).
     evicted: Vec<usize>,
 }
 
@@ -118,18 +107,15 @@ impl FrontIndex {
     /// Applies [`Placement::Dominates`] `{ start, end }` for a candidate
     /// `(c1, c2)` that the archive appends once the dominated members are
     /// removed: drops their steps and records the candidate at `start`.
-    /// Returns the storage slots of the dominated members (the rows the
-    /// archive must remove).
-    // Inlined into the archive's one caller: a call frame fewer per added
-    // candidate, ~5 % of the archive's instructions in the MPIO paper call.
-    #[inline(always)]
+    /// Returns the storage slots of the dominated members, ascending (the
+    /// rows the archive must remove).
     pub(crate) fn replace_dominated(
         &mut self,
         start: usize,
         end: usize,
         c1: f64,
         c2: f64,
-    ) -> Evicted<'_> {
+    ) -> &[usize] {
         let number = self.next;
         self.next += 1;
         let step = Step {
@@ -138,38 +124,22 @@ impl FrontIndex {
             number,
         };
         // Every step's number is some slot's number.
-        let slot_of = |numbers: &[u64], step: &Step| numbers.partition_point(|&n| n < step.number);
-        match end - start {
-            0 => {
-                self.steps.insert(start, step);
-                self.numbers.push(number);
-                Evicted::None
-            }
-            1 => {
-                // The usual eviction: the candidate takes the dominated
-                // member's step, and its number moves to the end.
-                let slot = slot_of(&self.numbers, &self.steps[start]);
-                self.steps[start] = step;
-                self.numbers.copy_within(slot + 1.., slot);
-                if let Some(last) = self.numbers.last_mut() {
-                    *last = number;
-                }
-                Evicted::One(slot)
-            }
-            _ => {
-                self.evicted.clear();
-                for step in &self.steps[start..end] {
-                    self.evicted.push(slot_of(&self.numbers, step));
-                }
-                self.evicted.sort_unstable();
-                self.steps.drain(start + 1..end);
-                self.steps[start] = step;
-                let len = self.numbers.len();
-                remove_rows(&mut self.numbers, 1, len, &self.evicted);
-                self.numbers.push(number);
-                Evicted::Many(&self.evicted)
-            }
+        self.evicted.clear();
+        for s in &self.steps[start..end] {
+            self.evicted
+                .push(self.numbers.partition_point(|&n| n < s.number));
         }
+        self.evicted.sort_unstable();
+        if start == end {
+            self.steps.insert(start, step);
+        } else {
+            self.steps[start] = step;
+            self.steps.drain(start + 1..end);
+        }
+        let len = self.numbers.len();
+        remove_rows(&mut self.numbers, 1, len, &self.evicted);
+        self.numbers.push(number);
+        &self.evicted
     }
 
     /// The member in storage slot `slot` was removed (stable removal).

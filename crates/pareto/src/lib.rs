@@ -22,8 +22,13 @@
 //! Every [`SortAlgorithm`] gives the same fronts (property-tested against
 //! Deb's sort, with ties, duplicates and constraints). [`SortAlgorithm::Auto`],
 //! the default, picks the exact two-objective sweep for M <= 2, a sweep over
-//! per-front staircases for M = 3, and ENS-BS / ENS-NDT for M >= 4 by size.
-//! On the project's 2-core machine a full ranking of 100,000 uniform random
+//! per-front staircases for M = 3, and ENS-BS / ENS-NDT for M >= 4 by size;
+//! for two objectives and at most 64 points (an optimizer's population) it
+//! runs the same sweep on the `f64` values, skipping the integer-key
+//! preparation. For two objectives, [`ParetoSorter::order_into`] takes each
+//! front's crowding distances from the sort's lexicographic order (the
+//! general crowding sorts the front once per objective; the results are the
+//! same, bit for bit). On the project's 2-core machine a full ranking of 100,000 uniform random
 //! points takes ~5 ms (M = 2) and ~40 ms (M = 3), 10,000 points of M = 5
 //! ~12 ms, and the crowding distance of a front of 100,000 points ~4 ms
 //! (M = 2); see `docs/performance.md`.
@@ -98,6 +103,12 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+// Reading order: each module uses only those before it. Leaves:
+// `algorithm` (the `SortAlgorithm` choice), `error`, `dominance`, `keys`
+// (integer keys and the sorts on them); then `matrix`, `fronts`, `order`
+// (the result of the Pareto sorting scheme), `crowding`; the algorithms in
+// `sort`; `sorter` (the `ParetoSorter` that prepares and runs them);
+// `front_index` and `archive`; and on top `functions`, the free functions.
 mod algorithm;
 mod archive;
 mod crowding;

@@ -38,7 +38,7 @@ impl<'a> ObjectiveMatrix<'a> {
                 objectives,
             });
         }
-        // A branch-free pass first; the position only on failure.
+        // One pass over all values first; the position only on failure.
         if !all_finite(data) {
             if let Some(pos) = data.iter().position(|v| !v.is_finite()) {
                 return Err(ParetoError::NonFinite {
@@ -138,11 +138,11 @@ impl<'a> ObjectiveMatrix<'a> {
     }
 }
 
-/// Whether every value of `data` is finite, by integer arithmetic that
-/// vectorises (unlike `f64::is_finite` in a fold): without its sign, a
-/// value is finite if and only if its bits are below those of `+inf`, so
-/// adding `2^52` (the lowest exponent bit) to them sets the top bit exactly
-/// for the infinities and NaNs.
+/// Whether every value of `data` is finite, in one pass of integer
+/// arithmetic without branches (every matrix an optimizer sorts goes
+/// through it): without its sign, a value is finite if and only if its bits
+/// are below those of `+inf`, so adding `2^52` (the lowest exponent bit) to
+/// them sets the top bit exactly for the infinities and NaNs.
 #[inline]
 fn all_finite(data: &[f64]) -> bool {
     const MAGNITUDE: u64 = !(1 << 63);

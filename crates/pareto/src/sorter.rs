@@ -175,7 +175,11 @@ impl ParetoSorter {
         let feasible_fronts = self.rank_rows(
             objectives,
             rows,
-            if self.constrained { &mut row_front } else { rank },
+            if self.constrained {
+                &mut row_front
+            } else {
+                rank
+            },
         );
         if self.constrained {
             rank.clear();
@@ -310,9 +314,8 @@ impl ParetoSorter {
                     crowding[a] < crowding[b] || (crowding[a] == crowding[b] && a > b)
                 });
             } else {
-                segment.sort_unstable_by(|&a, &b| {
-                    crowding[b].total_cmp(&crowding[a]).then(a.cmp(&b))
-                });
+                segment
+                    .sort_unstable_by(|&a, &b| crowding[b].total_cmp(&crowding[a]).then(a.cmp(&b)));
             }
         }
         out.rank.clear();
