@@ -283,28 +283,23 @@ impl ParetoSorter {
         out.order.clear();
         for (k, front) in out.fronts.fronts().iter().enumerate() {
             let mut start = out.order.len();
-            let fast = two_objectives && k < feasible_fronts && {
-                let points = &self.by_front[self.front_starts[k]..self.front_starts[k + 1]];
-                crowding_2d(objectives.as_slice(), points, &mut out.crowding)
-                    && match *points {
-                        // Two or more points: the extremes (`+inf`) first, by
-                        // index, then the interior points.
-                        [first, ref interior @ .., last] => {
-                            out.order.push(first.min(last));
-                            out.order.push(first.max(last));
-                            start += 2;
-                            out.order.extend_from_slice(interior);
-                            true
-                        }
-                        _ => {
-                            out.order.extend_from_slice(points);
-                            true
-                        }
-                    }
-            };
-            if !fast {
-                self.general_crowding(objectives, front, &mut out.crowding);
-                out.order.extend_from_slice(front);
+            let sorted = (two_objectives && k < feasible_fronts)
+                .then(|| &self.by_front[self.front_starts[k]..self.front_starts[k + 1]])
+                .filter(|points| crowding_2d(objectives.as_slice(), points, &mut out.crowding));
+            match sorted {
+                // The extremes (`+inf`) first, by index, then the interior
+                // points (finite distances), sorted below.
+                Some(&[first, ref interior @ .., last]) => {
+                    out.order.push(first.min(last));
+                    out.order.push(first.max(last));
+                    start += 2;
+                    out.order.extend_from_slice(interior);
+                }
+                Some(points) => out.order.extend_from_slice(points),
+                None => {
+                    self.general_crowding(objectives, front, &mut out.crowding);
+                    out.order.extend_from_slice(front);
+                }
             }
             // Crowding descending, then index ascending (crowding is never
             // NaN, so this is a total order).
