@@ -22,17 +22,22 @@
 //! Every [`SortAlgorithm`] gives the same fronts (property-tested against
 //! Deb's sort, with ties, duplicates and constraints). [`SortAlgorithm::Auto`],
 //! the default, picks the exact two-objective sweep for M <= 2, a sweep over
-//! per-front staircases for M = 3, and ENS-BS / ENS-NDT for M >= 4 by size.
-//! On the project's 2-core machine a full ranking of 100,000 uniform random
+//! per-front staircases for M = 3, and ENS-BS / ENS-NDT for M >= 4 by size;
+//! for two objectives and at most 64 points (an optimizer's population) it
+//! runs the same sweep on the `f64` values, skipping the integer-key
+//! preparation. For two objectives, [`ParetoSorter::order_into`] takes each
+//! front's crowding distances from the sort's lexicographic order (the
+//! general crowding sorts the front once per objective; the results are the
+//! same, bit for bit). On the project's 2-core machine a full ranking of 100,000 uniform random
 //! points takes ~5 ms (M = 2) and ~40 ms (M = 3), 10,000 points of M = 5
 //! ~12 ms, and the crowding distance of a front of 100,000 points ~4 ms
 //! (M = 2); see `docs/performance.md`.
 //!
 //! ## In an optimizer's inner loop
 //! A [`ParetoSorter`] keeps its buffers between calls; `sort_into`,
-//! `crowding_into`, `order_into` and `ranking_into` refill caller-owned
-//! [`Fronts`], `Vec<f64>`, [`ParetoOrder`] and [`ParetoRanking`] (the order,
-//! ranks and first front only) without allocating once the buffers have grown:
+//! `crowding_into` and `order_into` refill caller-owned [`Fronts`],
+//! `Vec<f64>` and [`ParetoOrder`] without allocating once the buffers have
+//! grown:
 //!
 //! ```
 //! use loft_pareto::{ObjectiveMatrix, ParetoOrder, ParetoSorter};
@@ -98,29 +103,36 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+// Reading order: each module uses only those before it. Leaves:
+// `algorithm` (the `SortAlgorithm` choice), `error`, `dominance`, `keys`
+// (integer keys and the sorts on them); then `matrix`, `fronts`, `order`
+// (the result of the Pareto sorting scheme), `crowding`; the algorithms in
+// `sort`; `sorter` (the `ParetoSorter` that prepares and runs them);
+// `front_index` and `archive`; and on top `functions`, the free functions.
+mod algorithm;
 mod archive;
 mod crowding;
 mod dominance;
 mod error;
 mod front_index;
 mod fronts;
+mod functions;
 mod keys;
 mod matrix;
 mod order;
-mod small_order;
 mod sort;
 mod sorter;
 
+pub use algorithm::SortAlgorithm;
 pub use archive::{Archive, Insertion};
-pub use crowding::{
-    crowding_distance, crowding_distances, try_crowding_distances, CrowdingVariant,
-};
+pub use crowding::CrowdingVariant;
 pub use dominance::{compare, constrained_compare, constrained_dominates, dominates, Dominance};
 pub use error::ParetoError;
 pub use fronts::Fronts;
-pub use matrix::ObjectiveMatrix;
-pub use order::{pareto_order, ParetoOrder, ParetoRanking};
-pub use sort::{
-    constrained_non_dominated_sort, non_dominated_sort, try_non_dominated_sort, SortAlgorithm,
+pub use functions::{
+    constrained_non_dominated_sort, crowding_distance, crowding_distances, non_dominated_sort,
+    pareto_order, try_crowding_distances, try_non_dominated_sort,
 };
+pub use matrix::ObjectiveMatrix;
+pub use order::ParetoOrder;
 pub use sorter::ParetoSorter;

@@ -38,7 +38,7 @@ impl<'a> ObjectiveMatrix<'a> {
                 objectives,
             });
         }
-        // A branch-free pass first; the position only on failure.
+        // One pass over all values first; the position only on failure.
         if !all_finite(data) {
             if let Some(pos) = data.iter().position(|v| !v.is_finite()) {
                 return Err(ParetoError::NonFinite {
@@ -138,11 +138,11 @@ impl<'a> ObjectiveMatrix<'a> {
     }
 }
 
-/// Whether every value of `data` is finite, by integer arithmetic that
-/// vectorises (unlike `f64::is_finite` in a fold): without its sign, a
-/// value is finite if and only if its bits are below those of `+inf`, so
-/// adding `2^52` (the lowest exponent bit) to them sets the top bit exactly
-/// for the infinities and NaNs.
+/// Whether every value of `data` is finite, in one pass of integer
+/// arithmetic without branches (every matrix an optimizer sorts goes
+/// through it): without its sign, a value is finite if and only if its bits
+/// are below those of `+inf`, so adding `2^52` (the lowest exponent bit) to
+/// them sets the top bit exactly for the infinities and NaNs.
 #[inline]
 fn all_finite(data: &[f64]) -> bool {
     const MAGNITUDE: u64 = !(1 << 63);
@@ -171,6 +171,22 @@ pub(crate) fn check_violations(violations: &[f64], points: usize) -> Result<(), 
         });
     }
     Ok(())
+}
+
+/// Removes the rows `removed` (ascending, distinct, below `len`) from the
+/// `len` rows of `width` values each in the row-major `rows`, keeping the
+/// order of the others: one `copy_within` per run of kept rows.
+pub(crate) fn remove_rows<T: Copy>(rows: &mut Vec<T>, width: usize, len: usize, removed: &[usize]) {
+    let Some(&first) = removed.first() else {
+        return;
+    };
+    let mut kept = first;
+    for (k, &gap) in removed.iter().enumerate() {
+        let run_end = removed.get(k + 1).copied().unwrap_or(len);
+        rows.copy_within((gap + 1) * width..run_end * width, kept * width);
+        kept += run_end - gap - 1;
+    }
+    rows.truncate(kept * width);
 }
 
 #[cfg(test)]
