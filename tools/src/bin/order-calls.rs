@@ -7,17 +7,17 @@
 //! predictor cannot learn them: with `populations` = 16, as in the criterion
 //! group `pareto/order-small-2d` of `benches/pareto.rs`, it largely does).
 //!
-//! `cargo run --release -p loft-pareto --example order_calls -- <order|sort> <uniform|convex> <points> [repetitions] [populations]`
+//! `cargo run --release -p loft-tools --bin order-calls -- <order|sort> <uniform|convex> <points> [repetitions] [populations]`
 //!
 //! *uniform*: points uniform in `[0, 1]^2`; *convex*: points near the convex
 //! front `f2 = 1 - sqrt(f1)` (each objective shifted by up to 0.05), a
 //! converging population with few, large fronts. Population `i` uses seed `i`.
 
-use loft_pareto::{Fronts, ObjectiveMatrix, ParetoOrder, ParetoSorter};
+use loft::pareto::{Fronts, ObjectiveMatrix, ParetoOrder, ParetoSorter};
 use rand::Rng;
 
 fn population(kind: &str, n: usize, seed: u64) -> Vec<f64> {
-    let mut rng = loft_core::rng_from_seed(seed);
+    let mut rng = loft::core::rng_from_seed(seed);
     match kind {
         "uniform" => (0..2 * n).map(|_| rng.random::<f64>()).collect(),
         "convex" => (0..n)
