@@ -54,6 +54,7 @@
 
 mod bounds;
 mod budget;
+mod counting;
 mod error;
 mod evaluator;
 mod executor;
@@ -73,8 +74,9 @@ pub use rand;
 
 pub use bounds::Bounds;
 pub use budget::Budget;
+pub use counting::CountingProblem;
 pub use error::{EvaluationError, OptimizeError, PopulationError, ProblemError};
-pub use evaluator::{CountingProblem, EvaluationCounts, Evaluator, NonFinitePolicy};
+pub use evaluator::{EvaluationCounts, Evaluator, NonFinitePolicy};
 pub use executor::{Executor, Optimizer};
 pub use fn_problem::{FnProblem, FnProblemWithConstraints};
 pub use format::shortest_decimal;

@@ -26,6 +26,7 @@ use crate::rows::row;
 /// assert!(!p.is_feasible(1));
 /// ```
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(try_from = "UncheckedPopulation")]
 pub struct Population {
     dimension: usize,
     objective_count: usize,
@@ -34,6 +35,34 @@ pub struct Population {
     objective_values: Vec<f64>,
     constraint_values: Vec<f64>,
     violations: Vec<f64>,
+}
+
+/// The serialized form of [`Population`], checked by
+/// [`Population::from_parts`] on the way in.
+#[derive(Deserialize)]
+struct UncheckedPopulation {
+    dimension: usize,
+    objective_count: usize,
+    constraint_count: usize,
+    decisions: Vec<f64>,
+    objective_values: Vec<f64>,
+    constraint_values: Vec<f64>,
+    violations: Vec<f64>,
+}
+
+impl TryFrom<UncheckedPopulation> for Population {
+    type Error = PopulationError;
+    fn try_from(raw: UncheckedPopulation) -> Result<Self, PopulationError> {
+        Population::from_parts(
+            raw.dimension,
+            raw.objective_count,
+            raw.constraint_count,
+            raw.decisions,
+            raw.objective_values,
+            raw.constraint_values,
+            raw.violations,
+        )
+    }
 }
 
 impl Population {

@@ -314,3 +314,17 @@ fn a_run_is_a_function_of_its_seed() {
     assert_eq!(run(3), run(3));
     assert_ne!(run(3).population, run(4).population);
 }
+
+#[test]
+fn a_deserialized_population_is_checked_like_one_built_from_parts() {
+    let mut p = Population::new(1, 2, 0);
+    p.push(&[0.5], &[1.0, 2.0], &[], 0.0);
+    let json = serde_json::to_string(&p).unwrap();
+    assert_eq!(serde_json::from_str::<Population>(&json).unwrap(), p);
+    let ragged = json.replace(
+        "\"objective_values\":[1.0,2.0]",
+        "\"objective_values\":[1.0]",
+    );
+    assert_ne!(ragged, json);
+    assert!(serde_json::from_str::<Population>(&ragged).is_err());
+}

@@ -154,57 +154,24 @@ fn weights_outside_the_decision_bounds_are_refused() {
 /// A population whose row-major parts disagree (`Population::from_parts` refuses
 /// them, but its serde form is not checked): refused before a row is read.
 #[test]
-fn inconsistent_populations_are_refused() {
-    let (reason, shown) = defect(|o| {
-        let json = r#"{"dimension":5,"objective_count":2,"constraint_count":1,
-                       "decisions":[1.0,1.0],"objective_values":[0.0,0.0],
-                       "constraint_values":[0.0],"violations":[0.0]}"#;
-        let population: Population = serde_json::from_str(json).unwrap();
-        Outcome { population, ..o }
-    });
-    assert_eq!(
-        reason,
-        OutcomeDefect::Inconsistent {
-            part: "decisions",
-            len: 2,
-            candidates: 1,
-            width: 5
-        }
-    );
-    assert!(
-        shown.ends_with("inconsistent population: decisions: 2 values do not make 1 rows of 5"),
-        "{shown}"
-    );
-    let (reason, _) = defect(|o| {
-        let json = r#"{"dimension":5,"objective_count":2,"constraint_count":1,
-                       "decisions":[1,1,1,1,1,1,1,1,1,1],"objective_values":[0.0,0.0,0.0],
-                       "constraint_values":[0.0,0.0],"violations":[0.0,0.0]}"#;
-        let population: Population = serde_json::from_str(json).unwrap();
-        Outcome { population, ..o }
-    });
-    assert!(matches!(
-        reason,
-        OutcomeDefect::Inconsistent {
-            part: "objective values",
-            len: 3,
-            ..
-        }
-    ));
-    let (reason, _) = defect(|o| {
-        let json = r#"{"dimension":5,"objective_count":2,"constraint_count":1,
-                       "decisions":[1,1,1,1,1],"objective_values":[0.0,0.0],
-                       "constraint_values":[],"violations":[0.0]}"#;
-        let population: Population = serde_json::from_str(json).unwrap();
-        Outcome { population, ..o }
-    });
-    assert!(matches!(
-        reason,
-        OutcomeDefect::Inconsistent {
-            part: "constraint values",
-            len: 0,
-            ..
-        }
-    ));
+fn inconsistent_populations_cannot_reach_the_flight() {
+    // A population's parts are checked wherever it is built (`from_parts`,
+    // `push`, deserialization), so a custom optimizer cannot hand `fly` a
+    // ragged one; the flight's own check of the parts is a second line.
+    for json in [
+        r#"{"dimension":5,"objective_count":2,"constraint_count":1,
+            "decisions":[1.0,1.0],"objective_values":[0.0,0.0],
+            "constraint_values":[0.0],"violations":[0.0]}"#,
+        r#"{"dimension":5,"objective_count":2,"constraint_count":1,
+            "decisions":[1,1,1,1,1,1,1,1,1,1],"objective_values":[0.0,0.0,0.0],
+            "constraint_values":[0.0,0.0],"violations":[0.0,0.0]}"#,
+        r#"{"dimension":5,"objective_count":2,"constraint_count":1,
+            "decisions":[1,1,1,1,1],"objective_values":[0.0,0.0],
+            "constraint_values":[],"violations":[0.0]}"#,
+    ] {
+        let e = serde_json::from_str::<Population>(json).unwrap_err();
+        assert!(e.to_string().contains("do not make"), "{e}");
+    }
 }
 
 #[test]
