@@ -217,3 +217,97 @@ fn run_with<C: CrossoverOperator>(
         fitness_rows: rows.get(),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use moors::MOORandomGenerator;
+
+    /// Hands out scripted uniform draws (the operators here draw nothing else).
+    struct Scripted {
+        draws: Vec<f64>,
+        inner: MOORandomGenerator,
+    }
+
+    impl Scripted {
+        fn new(draws: &[f64]) -> Self {
+            Self {
+                draws: draws.to_vec(),
+                inner: MOORandomGenerator::new_from_seed(Some(0)),
+            }
+        }
+    }
+
+    impl RandomGenerator for Scripted {
+        type R = <MOORandomGenerator as RandomGenerator>::R;
+        fn rng(&mut self) -> &mut Self::R {
+            self.inner.rng()
+        }
+        fn gen_proability(&mut self) -> f64 {
+            assert!(!self.draws.is_empty(), "operator drew more than scripted");
+            self.draws.remove(0)
+        }
+    }
+
+    #[test]
+    fn deb_sbx_reproduces_the_spec_vector_and_swaps_on_a_low_coin() {
+        // loft's spec vector: x = (0.2, 0.6) in [0, 1], η = 20, u = 0.3 →
+        // (0.2048063143, 0.5951936879). Draws: take the variable (0.3 <= 0.5),
+        // u, then the swap coin.
+        let sbx = DebSbx { eta: 20.0 };
+        let (a, b) = (ndarray::array![0.2], ndarray::array![0.6]);
+        let (c1, c2) = sbx.crossover(&a, &b, &mut Scripted::new(&[0.3, 0.3, 0.9]));
+        assert!((c1[0] - 0.2048063143).abs() < 5e-10, "{c1}");
+        assert!((c2[0] - 0.5951936879).abs() < 5e-10, "{c2}");
+        let (s1, s2) = sbx.crossover(&a, &b, &mut Scripted::new(&[0.3, 0.3, 0.1]));
+        assert_eq!((s1[0], s2[0]), (c2[0], c1[0]));
+        // A variable not taken (draw > 0.5) keeps the parents' values.
+        let (k1, k2) = sbx.crossover(&a, &b, &mut Scripted::new(&[0.7]));
+        assert_eq!((k1[0], k2[0]), (0.2, 0.6));
+    }
+
+    #[test]
+    fn polynomial_mutation_is_per_variable_and_stays_in_the_box() {
+        let pm = PolynomialMutation {
+            eta: 20.0,
+            probability: 0.5,
+        };
+        let mut x = ndarray::array![0.0, 0.5, 1.0];
+        // Variable 0: mutated with u = 0.01 (pushed down, clamped at 0);
+        // variable 1: skipped (0.6 >= 0.5); variable 2: mutated with u = 0.99.
+        pm.mutate(
+            x.view_mut(),
+            &mut Scripted::new(&[0.1, 0.01, 0.6, 0.2, 0.99]),
+        );
+        assert_eq!(x[1], 0.5);
+        assert_eq!(
+            (x[0], x[2]),
+            (
+                polynomial_mutation_bounded_value(0.0, 0.0, 1.0, 20.0, 0.01),
+                polynomial_mutation_bounded_value(1.0, 0.0, 1.0, 20.0, 0.99)
+            )
+        );
+        assert!(x.iter().all(|v| (0.0..=1.0).contains(v)), "{x}");
+    }
+
+    #[test]
+    fn a_short_moors_run_keeps_its_population_and_reevaluates_parents() {
+        let config = Config {
+            dimension: 5,
+            population: 10,
+            generations: 3,
+            crossover_eta: 20.0,
+            crossover_probability: 0.9,
+            mutation_eta: 20.0,
+            mutation_probability: 0.2,
+        };
+        for crossover in [Crossover::Moors, Crossover::Deb] {
+            let run = run(&config, crossover, 1).unwrap();
+            assert_eq!(run.objectives.len(), 2 * 10);
+            assert_eq!(run.decisions.len(), 5 * 10);
+            // 10 initial rows, then 10 parents + 10 children per generation.
+            assert_eq!(run.fitness_rows, 10 + 3 * 20);
+            assert!(run.decisions.iter().all(|v| (0.0..=1.0).contains(v)));
+        }
+    }
+}
