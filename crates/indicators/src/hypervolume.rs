@@ -252,7 +252,7 @@ pub(crate) fn check_input(
 /// range, else [`scaled`].
 fn exact(points: &[f64], reference: &[f64], algorithm: HypervolumeAlgorithm) -> Result<f64> {
     let objectives = reference.len();
-    let q = to_maximisation_space(points, reference);
+    let (q, smallest, largest) = to_maximisation_space(points, reference);
     if q.is_empty() {
         return Ok(0.0);
     }
@@ -270,7 +270,7 @@ fn exact(points: &[f64], reference: &[f64], algorithm: HypervolumeAlgorithm) -> 
     // of each box). Anything else is measured in scaled units.
     let l = 1000 / objectives.min(1000) as i32;
     let (low, high) = (ldexp(1.0, -l), ldexp(1.0, l));
-    if q.iter().all(|&c| (low..=high).contains(&c)) {
+    if (low..=high).contains(&smallest) && (low..=high).contains(&largest) {
         let volume = compute(&q, objectives, algorithm);
         if volume.is_normal() {
             return Ok(volume);
@@ -367,13 +367,28 @@ fn compute(q: &[f64], objectives: usize, algorithm: HypervolumeAlgorithm) -> f64
 /// algorithms work on the union of boxes anchored at the origin, `[0, r - p]`.
 /// (A difference beyond `f64::MAX` is `inf` here; [`exact`] then takes the
 /// [`scaled`] path.)
-pub(crate) fn to_maximisation_space(points: &[f64], reference: &[f64]) -> Vec<f64> {
+pub(crate) fn to_maximisation_space(points: &[f64], reference: &[f64]) -> (Vec<f64>, f64, f64) {
     let m = reference.len();
     let mut q = Vec::with_capacity(points.len());
+    // The smallest and largest coordinate come with the pass: a second pass
+    // over the boxes, for the range check of `exact`, measured 25 % of a 2-D
+    // hypervolume of 100,000 points.
+    let (mut smallest, mut largest) = (f64::INFINITY, 0.0f64);
     for p in points.chunks_exact(m) {
         if p.iter().zip(reference).all(|(a, r)| a < r) {
-            q.extend(p.iter().zip(reference).map(|(a, r)| r - a));
+            q.extend(p.iter().zip(reference).map(|(a, r)| {
+                let c = r - a;
+                // Not `f64::min`/`max`: the values are not NaN (checked), and
+                // the comparisons are cheaper than their NaN handling.
+                if c < smallest {
+                    smallest = c;
+                }
+                if c > largest {
+                    largest = c;
+                }
+                c
+            }));
         }
     }
-    q
+    (q, smallest, largest)
 }
