@@ -2,7 +2,7 @@
 //! benchmarks: the schedule fitted to it (24,940 base evaluations) runs whole, the returned front is
 //! feasible and covers a real share of the true front's hypervolume. (The
 //! side-by-side table with NSGA-II is the `compare_25k` example; its numbers
-//! are in docs/performance.md. No threshold against NSGA-II here.)
+//! are in docs/dev/performance-history.md. No threshold against NSGA-II here.)
 
 use loft_core::{Budget, NoopObserver, Optimizer};
 use loft_hmpio::{ModifiedMpio, ModifiedMpioParams};

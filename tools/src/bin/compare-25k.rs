@@ -8,7 +8,7 @@
 //! puts the numbers in context.
 //!
 //! Run: `cargo run --release -p loft-tools --bin compare-25k [seeds]`
-//! (default 11 seeds). The table is in `docs/performance.md`.
+//! (default 11 seeds). The table is in `docs/dev/performance-history.md`.
 
 use loft::core::{rng_from_seed, Budget, Evaluation, NoopObserver, Optimizer};
 use loft::hmpio::{ModifiedMpio, ModifiedMpioParams};
