@@ -121,14 +121,14 @@ impl<'a, S: Solver + ?Sized> Executor<'a, S> {
             if budget.iterations_reached(iteration) {
                 break Termination::IterationBudget;
             }
+            if schedule.as_ref().is_some_and(|s| iteration >= s.iterations) {
+                break Termination::ScheduleComplete;
+            }
             if budget
                 .max_time
                 .is_some_and(|limit| started.elapsed() >= limit)
             {
                 break Termination::TimeLimit;
-            }
-            if schedule.as_ref().is_some_and(|s| iteration >= s.iterations) {
-                break Termination::ScheduleComplete;
             }
             let step = match solver.step(&mut state, &mut ctx) {
                 Ok(step) => step,

@@ -284,11 +284,20 @@ struct CurveObserver<'a> {
 impl Observer for CurveObserver<'_> {
     fn observe(&mut self, view: &IterationView<'_>) -> Control {
         let m = view.population.objective_count;
-        let front = feasible_front(
+        // A population the front cannot be taken of (impossible for
+        // evaluated values) is recorded as undefined, not as an empty front.
+        let Ok(front) = feasible_front(
             view.population.objective_values,
             view.population.violations,
             m,
-        );
+        ) else {
+            self.points.push(CurvePoint {
+                evaluations: view.evaluations.base,
+                hypervolume: f64::NAN,
+                igd: f64::NAN,
+            });
+            return Control::Continue;
+        };
         let (hypervolume, igd) = if front.is_empty() {
             (0.0, f64::INFINITY)
         } else {
@@ -490,12 +499,8 @@ pub fn run_generic(config: &GenericConfig, options: RunOptions) -> Result<Generi
                 source: Box::new(source),
             })?;
         let wall_seconds = clock.elapsed().as_secs_f64();
-        let m = problem.objective_count();
-        let front = feasible_front(
-            outcome.population.objective_matrix(),
-            outcome.population.violations(),
-            m,
-        );
+        // The outcome's feasible first front (its non-dominated feasible members, in index order).
+        let front = outcome.feasible_front().objective_matrix().to_vec();
         Ok(GenericRun {
             problem: problem.name.clone(),
             algorithm,

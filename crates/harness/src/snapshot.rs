@@ -244,12 +244,7 @@ fn solve(
             problem: problem.name().into(),
             source: Box::new(source),
         })?;
-    let m = problem.objective_count();
-    let front = feasible_front(
-        outcome.population.objective_matrix(),
-        outcome.population.violations(),
-        m,
-    );
+    let front = outcome.feasible_front().objective_matrix().to_vec();
     let choice = select_decision(&outcome.population, &outcome.first_front).ok_or_else(|| {
         HarnessError::NoChoice {
             algorithm: algorithm.into(),
@@ -462,7 +457,11 @@ pub fn run_snapshot(config: &SnapshotConfig, options: RunOptions) -> Result<Snap
             union.extend_from_slice(&r.front);
         }
         let zeros = vec![0.0; union.len() / 2];
-        p.reference_front = feasible_front(&union, &zeros, 2);
+        p.reference_front =
+            feasible_front(&union, &zeros, 2).map_err(|e| HarnessError::Indicator {
+                indicator: "reference front".into(),
+                source: e.into(),
+            })?;
         if !p.reference_front.is_empty() {
             for k in 0..2 {
                 let values = p.reference_front.iter().skip(k).step_by(2);
